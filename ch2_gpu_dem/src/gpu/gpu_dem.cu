@@ -4,10 +4,14 @@
 // neighbour search are the GPU's own.
 //
 // Choices, and why:
-//  - Full neighbour lists (each pair in both partners' lists) instead of the CPU's half list +
-//    transposed gather: one fused kernel per step, no per-pair force buffer and no second pass.
-//    Each pair is evaluated twice, both times from the lower id's side with the same inputs, so
-//    the two evaluations give bit-identical forces (Newton's third law exactly) and histories.
+//  - Full neighbour lists (each pair in both partners' lists). A step is DemSystem's two phases as
+//    two kernels: pair_forces (one thread per list entry; each pair evaluated once, at the entry
+//    of its lower id, with that entry's history; the force stored there) and
+//    gather_and_integrate (one thread per particle: wall contacts, its pair forces summed in
+//    list order, read at its own entry or at the partner's (mirror), then Eq. 2.11–2.12).
+//    A thread per pair, not per particle, because a particle's contacts in one thread are a
+//    long serial chain of dependent divisions and square roots, and at 6000–20000 particles
+//    there are too few threads to hide it (measured: ~29 µs a step at 6000 discs, any N).
 //  - Each list is ordered by partner id: first the partners with a larger id, then the smaller
 //    ones, both ascending, which is the order in which DemSystem sums a particle's pair forces.
 //    The sum is then independent of when the list was rebuilt and of the cell order, so runs are
@@ -111,11 +115,12 @@ struct Monitor {
   int flags = 0;
   int particle = -1;  // id of a particle named by a flag
 };
-enum Flag : int { non_finite = 1, out_of_domain = 2, wall_slots_full = 4 };
+enum Flag : int { non_finite = 1, out_of_domain = 2, wall_slots_full = 4, asymmetric_list = 8 };
 
 template <int Dim>
 struct DeviceView {
   uint32_t n = 0, materials = 0, walls = 0;
+  uint32_t entries = 0;  // length of all lists together
   uint32_t* id = nullptr;
   Vec<Dim>* x[2] = {};
   Vec<Dim>* v[2] = {};
@@ -128,6 +133,14 @@ struct DeviceView {
   uint32_t* start = nullptr;
   uint32_t* partner = nullptr;
   ContactHistory<Dim>* history = nullptr;
+  // Per list entry: the particle whose list it is, the same pair's entry in the partner's list,
+  // and (at the entry of the pair's lower id) the pair's force on that particle, its lever term
+  // and whether it touches in this step.
+  uint32_t* owner = nullptr;
+  uint32_t* mirror = nullptr;
+  Vec<Dim>* pair_force = nullptr;
+  Angular<Dim>* pair_arm = nullptr;
+  uint8_t* touching = nullptr;
   int32_t* wall_slot = nullptr;  // [n × kMaxWallSlots], −1: empty
   ContactHistory<Dim>* wall_history = nullptr;
   uint32_t* contacts = nullptr;  // per particle: pair contacts it is first in | wall contacts << 16
@@ -293,6 +306,7 @@ __global__ void fill_neighbours(const DeviceView<Dim>* view, int c, const uint32
   const uint32_t begin = V.start[s], end = V.start[s + 1];
   uint32_t k = begin;
   for_each_candidate<Dim>(V, s, c, [&](uint32_t t) { V.partner[k++] = t; });
+  for (uint32_t e = begin; e < end; ++e) V.owner[e] = s;
   const uint32_t p = V.id[s];
   for (uint32_t a = begin + 1; a < end; ++a) {  // insertion sort: lists are short
     const uint32_t t = V.partner[a];
@@ -313,6 +327,24 @@ __global__ void fill_neighbours(const DeviceView<Dim>* view, int c, const uint32
   }
 }
 
+// mirror[e]: where the pair of entry e sits in the partner's list (lists are short: a scan).
+template <int Dim>
+__global__ void link_mirrors(const DeviceView<Dim>* view, uint32_t entries) {
+  const DeviceView<Dim>& V = *view;
+  const uint32_t e = blockIdx.x * blockDim.x + threadIdx.x;
+  if (e >= entries) return;
+  const uint32_t s = V.owner[e], o = V.partner[e];
+  uint32_t m = V.start[o];
+  const uint32_t end = V.start[o + 1];
+  while (m < end && V.partner[m] != s) ++m;
+  if (m == end) {  // cannot happen: the list criterion is symmetric
+    atomicOr(&V.monitor->flags, asymmetric_list);
+    V.monitor->particle = int(V.id[s]);
+    m = e;
+  }
+  V.mirror[e] = m;
+}
+
 template <int Dim>
 __global__ void set_reference(const DeviceView<Dim>* view, int c) {
   const DeviceView<Dim>& V = *view;
@@ -322,16 +354,50 @@ __global__ void set_reference(const DeviceView<Dim>* view, int c) {
 
 // ---- the step ---------------------------------------------------------------------------
 
-// One step for particle s: wall contacts, pair contacts (summed in DemSystem's order), then
-// Eq. 2.11–2.12; reads buffer c (step n), writes buffer 1 − c (step n + 1).
+// A step is two kernels, the two phases of DemSystem::step_with:
+//  pair_forces, one thread per list entry: the pair's contact force, evaluated once, at the
+//    entry of its lower id (as DemSystem evaluates pair i < j), with that entry's history;
+//  gather_and_integrate, one thread per particle: its wall contacts, the sum of its pair forces
+//    in its list's order (DemSystem's order), then Eq. 2.11–2.12.
+// Both read the state of step n from buffer c; the second writes step n + 1 to buffer 1 − c.
+//    (pair_forces strides over the entries: its grid is fixed when the graphs are captured, and
+//    the list length changes at each rebuild.)
 template <int Dim, class Model>
-__global__ void __launch_bounds__(kBlock) dem_step(const DeviceView<Dim>* view, Model law, int c) {
+__global__ void __launch_bounds__(kBlock) pair_forces(const DeviceView<Dim>* view, Model law, int c) {
+  const DeviceView<Dim>& V = *view;
+  double worst = 0;
+  for (uint32_t e = blockIdx.x * blockDim.x + threadIdx.x; e < V.entries; e += gridDim.x * blockDim.x) {
+    const uint32_t s = V.owner[e], o = V.partner[e];
+    if (V.id[s] < V.id[o]) {
+      const double rs = V.radius[s], ro = V.radius[o];
+      const dem::BodyState<Dim> b1{V.x[c][s], V.v[c][s], V.w[c][s], rs, V.mass[s]};
+      const dem::BodyState<Dim> b2{V.x[c][o], V.v[c][o], V.w[c][o], ro, V.mass[o]};
+      const uint32_t pair = uint32_t(V.material[s]) * V.materials + uint32_t(V.material[o]);
+      dem::ContactResult<Dim> r;
+      const bool touch = dem::particle_contact(law, V.pair_material[pair], b1, b2,
+                                               V.integrator.dt, V.history[e], r);
+      V.touching[e] = touch;
+      if (touch) {
+        V.pair_force[e] = r.force_on_1;
+        V.pair_arm[e] = r.arm;
+        worst = r.overlap / fmin(rs, ro);
+      }
+    }
+  }
+  // Largest overlap ratio of the warp; one atomic per warp, and only when it is a new maximum.
+  for (int offset = 16; offset > 0; offset /= 2)
+    worst = fmax(worst, __shfl_down_sync(0xffffffffu, worst, offset));
+  if ((threadIdx.x & 31) == 0 && worst > 0) atomic_max_bits(&V.monitor->max_overlap_ratio, worst);
+}
+
+template <int Dim, class Model>
+__global__ void __launch_bounds__(kBlock) gather_and_integrate(const DeviceView<Dim>* view, Model law,
+                                                               int c) {
   const DeviceView<Dim>& V = *view;
   const uint32_t s = blockIdx.x * blockDim.x + threadIdx.x;
   double worst = 0;
   if (s < V.n) {
     const double t = V.time[c];
-    const double dt = V.integrator.dt;
     const double rs = V.radius[s];
     const uint32_t ms = uint32_t(V.material[s]);
     const dem::BodyState<Dim> self{V.x[c][s], V.v[c][s], V.w[c][s], rs, V.mass[s]};
@@ -346,7 +412,7 @@ __global__ void __launch_bounds__(kBlock) dem_step(const DeviceView<Dim>* view, 
       const WallGeometry<Dim>& wall = V.wall[w];
       ContactHistory<Dim>& h = V.wall_history[size_t(s) * kMaxWallSlots + j];
       if (!dem::wall_contact(law, V.pair_material[ms * V.materials + uint32_t(wall.material)], wall,
-                             t, self, dt, h, r))
+                             t, self, V.integrator.dt, h, r))
         continue;
       worst = fmax(worst, r.overlap / rs);
       fw += r.force_on_1;
@@ -359,23 +425,16 @@ __global__ void __launch_bounds__(kBlock) dem_step(const DeviceView<Dim>* view, 
     const uint32_t p = V.id[s];
     uint32_t pair_contacts = 0;
     for (uint32_t e = V.start[s]; e < V.start[s + 1]; ++e) {
-      const uint32_t o = V.partner[e];
-      const dem::BodyState<Dim> other{V.x[c][o], V.v[c][o], V.w[c][o], V.radius[o], V.mass[o]};
-      const uint32_t mo = uint32_t(V.material[o]);
-      // Evaluated from the lower id's side, as DemSystem evaluates the pair (i < j).
-      const bool first = p < V.id[o];
-      const dem::BodyState<Dim> b1 = first ? self : other;
-      const dem::BodyState<Dim> b2 = first ? other : self;
-      const uint32_t pair = first ? ms * V.materials + mo : mo * V.materials + ms;
-      if (!dem::particle_contact(law, V.pair_material[pair], b1, b2, dt, V.history[e], r)) continue;
-      worst = fmax(worst, r.overlap / fmin(rs, other.radius));
+      const bool first = p < V.id[V.partner[e]];
+      const uint32_t k = first ? e : V.mirror[e];  // where the pair's force was stored
+      if (!V.touching[k]) continue;
       if (first) {
-        f += r.force_on_1;
+        f += V.pair_force[k];
         ++pair_contacts;
       } else {
-        f -= r.force_on_1;
+        f -= V.pair_force[k];
       }
-      arm += r.arm;
+      arm += V.pair_arm[k];
     }
     const Angular<Dim> torque = tw + rs * arm;
     Vec<Dim> x = self.x, v = self.v;
@@ -386,9 +445,8 @@ __global__ void __launch_bounds__(kBlock) dem_step(const DeviceView<Dim>* view, 
     V.v[1 - c][s] = v;
     V.w[1 - c][s] = w;
     V.contacts[s] = pair_contacts | (wall_contacts << 16);
-    if (s == 0) V.time[1 - c] = t + dt;
+    if (s == 0) V.time[1 - c] = t + V.integrator.dt;
   }
-  // Largest overlap ratio of the warp; one atomic per warp, and only when it is a new maximum.
   for (int offset = 16; offset > 0; offset /= 2)
     worst = fmax(worst, __shfl_down_sync(0xffffffffu, worst, offset));
   if ((threadIdx.x & 31) == 0 && worst > 0) atomic_max_bits(&V.monitor->max_overlap_ratio, worst);
@@ -554,6 +612,10 @@ struct GpuDem<Dim>::Impl {
   Buffer<int32_t> material, scratch_int, wall_slot, scratch_slot;
   Buffer<uint32_t> start, partner, start_prev, partner_prev, count, contacts;
   Buffer<ContactHistory<Dim>> history, history_prev, wall_history, scratch_wall_history;
+  Buffer<uint32_t> owner, mirror;
+  Buffer<VecD> pair_force;
+  Buffer<AngD> pair_arm;
+  Buffer<uint8_t> touching;
   Buffer<PairMaterial> pair_material;
   Buffer<WallGeometry<Dim>> wall;
   Buffer<double> time_buffer;
@@ -635,6 +697,8 @@ struct GpuDem<Dim>::Impl {
     view.integrator = dem::CentralDifference::with_damping(settings.time_step_s, settings.damping_rate_1_s);
     d_view.reserve(1);
     rebuild();
+    // One pair thread per entry of the first lists and 25 % more (the grid stride covers growth).
+    pair_grid = blocks(listed_entries + listed_entries / 4 + 1);
     // Capture every graph now, so that timed runs (Tables 2.3–2.6) do not include the capture.
     for (int k = 0; k <= kMaxGraphLog; ++k)
       for (int parity = 0; parity < 2; ++parity) graph(k, parity);
@@ -732,6 +796,11 @@ struct GpuDem<Dim>::Impl {
     view.start = start.get();
     view.partner = partner.get();
     view.history = history.get();
+    view.owner = owner.get();
+    view.mirror = mirror.get();
+    view.pair_force = pair_force.get();
+    view.pair_arm = pair_arm.get();
+    view.touching = touching.get();
     view.wall_slot = wall_slot.get();
     view.wall_history = wall_history.get();
     view.contacts = contacts.get();
@@ -764,6 +833,9 @@ struct GpuDem<Dim>::Impl {
     if (m.flags & out_of_domain)
       throw RuntimeFailure(format("particle {} left the domain by step {}, t = {} s (gpu)", m.particle,
                                   step, time));
+    if (m.flags & asymmetric_list)
+      throw RuntimeFailure(format("particle {}: its neighbour list and a partner's disagree (gpu)",
+                                  m.particle));
     if (m.flags & wall_slots_full)
       throw RuntimeFailure(format("particle {} has more than {} wall candidates at step {} (gpu)",
                                   m.particle, kMaxWallSlots, step));
@@ -818,20 +890,29 @@ struct GpuDem<Dim>::Impl {
     fail_on_flags(m);
     partner.reserve(entries);
     history.reserve(entries);
+    owner.reserve(entries);
+    mirror.reserve(entries);
+    pair_force.reserve(entries);
+    pair_arm.reserve(entries);
+    touching.reserve(entries);
     refresh_view();
     fill_neighbours<Dim><<<blocks(n), kBlock, 0, stream>>>(
         d_view.get(), cur, position_prev.get(), start_prev.get(), partner_prev.get(), id_prev.get(),
         history_prev.get());
+    if (entries > 0) link_mirrors<Dim><<<blocks(entries), kBlock, 0, stream>>>(d_view.get(), entries);
     set_reference<Dim><<<blocks(n), kBlock, 0, stream>>>(d_view.get(), cur);
     PFDEM_CUDA(cudaMemsetAsync(&monitor.get()->max_displacement2, 0, sizeof(unsigned long long), stream));
     PFDEM_CUDA(cudaGetLastError());
     wall_reference.resize(walls.size());
     for (size_t k = 0; k < walls.size(); ++k) wall_reference[k] = walls[k].displacement(time);
     listed_entries = entries;
+    view.entries = entries;
+    refresh_view();
     ++rebuilds;
     rebuild_due = false;
   }
   uint32_t listed_entries = 0;
+  uint32_t pair_grid = 1;  // blocks of pair_forces in the graphs
 
   bool wall_moved(double t) const {
     const double xres2 = settings.rebuild_distance_m * settings.rebuild_distance_m;
@@ -848,8 +929,10 @@ struct GpuDem<Dim>::Impl {
     std::visit(
         [&](const auto& law) {
           int c = parity;
-          for (long long k = 0; k < (1ll << log_steps); ++k, c = 1 - c)
-            dem_step<Dim><<<blocks(n), kBlock, 0, stream>>>(d_view.get(), law, c);
+          for (long long k = 0; k < (1ll << log_steps); ++k, c = 1 - c) {
+            pair_forces<Dim><<<pair_grid, kBlock, 0, stream>>>(d_view.get(), law, c);
+            gather_and_integrate<Dim><<<blocks(n), kBlock, 0, stream>>>(d_view.get(), law, c);
+          }
         },
         model);
     PFDEM_CUDA(cudaStreamEndCapture(stream, &g));
@@ -1101,6 +1184,8 @@ size_t GpuDem<Dim>::device_bytes() const {
                    I.material.bytes(), I.scratch_int.bytes(), I.wall_slot.bytes(), I.scratch_slot.bytes(),
                    I.start.bytes(), I.partner.bytes(), I.start_prev.bytes(), I.partner_prev.bytes(),
                    I.count.bytes(), I.contacts.bytes(), I.history.bytes(), I.history_prev.bytes(),
+                   I.owner.bytes(), I.mirror.bytes(), I.pair_force.bytes(), I.pair_arm.bytes(),
+                   I.touching.bytes(),
                    I.wall_history.bytes(), I.scratch_wall_history.bytes(), I.keys.bytes(),
                    I.keys_sorted.bytes(), I.order_in.bytes(), I.order.bytes(), I.cell_start.bytes(),
                    I.cell_end.bytes(), I.cub_temp.bytes(), I.partial.bytes()})
