@@ -178,9 +178,12 @@ void DemSystem<Dim>::step_with(const Model& law, ThreadPool& pool) {
   thread_worst_.assign(size_t(threads), 0);
   auto& P = particles;
 
-  // 1. Pair forces (stored per pair) and wall forces (per particle).
+  // 1. Pair forces (stored per pair) and wall forces (per particle). The threads split the
+  // particles by work, a particle costing about a quarter of a listed pair: in the half list the
+  // low indices hold most pairs when the particles are not in spatial order (random generation).
   Stopwatch watch;
-  pool.parallel_for(n, [&](size_t begin, size_t end, int t) {
+  const auto work = [&](size_t i) { return i + 4 * size_t(pairs_.start[i]); };
+  pool.parallel_for_balanced(n, work, [&](size_t begin, size_t end, int t) {
     size_t contacts = 0, wall_contacts = 0;
     double worst = 0;
     size_t worst_particle = 0;
@@ -206,7 +209,7 @@ void DemSystem<Dim>::step_with(const Model& law, ThreadPool& pool) {
         if (!particle_contact(law, pair_material_[mi * nm + size_t(P.material[j])], bi, bj, dt,
                               pairs_.history[k], r))
           continue;  // not reached: the same distance test passed above
-        if (r.overlap / std::min(ri, rj) > worst) {
+        if (r.overlap > worst * std::min(ri, rj)) {  // the ratio is divided out only when larger
           worst = r.overlap / std::min(ri, rj);
           worst_particle = i;
         }
