@@ -3,7 +3,8 @@
 //   f_α(X) = Σ_ijk l_i(X) l_j(Y) l_k(Z) f_α(x_ijk),  l_i(X) = Π_{m≠i} (X − x_m)/(x_i − x_m).
 // (The thesis calls it third order; three nodes make it exact for quadratics.) The nodes are the
 // nearest one and its two neighbours; along a wall or open axis the three are shifted inward, so a
-// point closer than one spacing to a wall uses a one-sided (still quadratic) stencil.
+// point closer than one spacing to a wall uses a one-sided (still quadratic) stencil, and a point
+// in the half spacing between the last node and the wall takes the last node's value.
 #pragma once
 
 #include <algorithm>
@@ -18,6 +19,10 @@ namespace pfdem::ibm {
 
 inline AxisStencil<3> lagrange_stencil(double x_lu, int n, bool periodic) {
   AxisStencil<3> s;
+  // Along a wall or open axis a point beyond the first or last node (closer than half a spacing
+  // to the wall) takes that node's value: extrapolating there (weights up to 1.9) makes the
+  // momentum-exchange feedback unstable when a disc almost touches a wall (gondret_bounce).
+  if (!periodic) x_lu = std::clamp(x_lu, 0.0, double(n - 1));
   int first = static_cast<int>(std::lround(x_lu)) - 1;
   if (!periodic) first = std::clamp(first, 0, n - 3);
   s.size = 3;
