@@ -7,6 +7,7 @@
 #   scripts/gpu_build_and_test.sh test        # build + ctest -L gpu + a die2d_6000 quick run
 #   scripts/gpu_build_and_test.sh quick       # the three quick cases on the GPU, timed
 #   scripts/gpu_build_and_test.sh probe       # each case to its first moment + its speed-up row
+#                                             # (PFDEM_PROBE_CASES="die2d_6000:0.0382 ...": case:moment)
 #   scripts/gpu_build_and_test.sh full2d      # die2d_6000 full on the GPU, Table 2.3 moments
 #   scripts/gpu_build_and_test.sh full3d      # die3d_20000 full on the GPU, Table 2.6 moments
 #   scripts/gpu_build_and_test.sh bench60000  # die2d_60000, Table 2.4 (call again to continue)
@@ -69,8 +70,8 @@ case "$stage" in
     pack $runs/die2d_6000-quick-gpu $runs/die2d_60000-quick-gpu $runs/die3d_20000-quick-gpu
     ;;
   probe)  # each case on the GPU up to its first Table 2.3/2.4/2.6 moment, then the speed-up row there
-    for spec in ${PFDEM_PROBE_CASES:-"die2d_6000 0.0382" "die3d_20000 0.02454" "die2d_60000 0.0575"}; do
-      set -- $spec
+    for spec in ${PFDEM_PROBE_CASES:-die2d_6000:0.0382 die3d_20000:0.02454 die2d_60000:0.0575}; do
+      set -- ${spec/:/ }
       SECONDS=0
       timeout -s INT "${PFDEM_PROBE_SECONDS:-170}" $bin --case "$1" --sim gpu --threads "$threads" \
         --bench 100000 --bench-cpu-steps 500 --set run.end_time="$2" --set "run.snapshots=[$2]" \
@@ -92,8 +93,8 @@ case "$stage" in
   profile)  # the probe of each case under Nsight Compute, which profiles only the kernels of one
     # rebuild + 16 steps at the moment (GpuDem::advance_profiled; --profile-from-start off)
     command -v ncu
-    for spec in ${PFDEM_PROFILE_CASES:-"die2d_60000 0.0575" "die3d_20000 0.02454"}; do
-      set -- $spec
+    for spec in ${PFDEM_PROFILE_CASES:-die2d_60000:0.0575 die3d_20000:0.02454}; do
+      set -- ${spec/:/ }
       timeout -s INT "${PFDEM_PROBE_SECONDS:-170}" \
         ncu --profile-from-start off --graph-profiling node --launch-count 40 \
           --section SpeedOfLight --section MemoryWorkloadAnalysis --section Occupancy \

@@ -380,7 +380,7 @@ __global__ void __launch_bounds__(kBlock) pair_forces(const DeviceView<Dim>* vie
       if (touch) {
         V.pair_force[e] = r.force_on_1;
         V.pair_arm[e] = r.arm;
-        worst = r.overlap / fmin(rs, ro);
+        worst = fmax(worst, r.overlap / fmin(rs, ro));
       }
     }
   }
