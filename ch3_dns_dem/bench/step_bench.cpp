@@ -1,6 +1,7 @@
 // Speed of the ch3 DNS (DESIGN §4: measured here, never asserted in a test): time per fractional
 // step on a given grid, the Poisson solve's share, and the memory bandwidth the step reaches
-// against a measured copy bandwidth (CPU) or the H100's 3.35 TB/s (GPU).
+// against a measured copy bandwidth (CPU) or the device's peak memory bandwidth (GPU: 3.35 TB/s on
+// an H100 SXM, 4.9 TB/s on an H200, from its memory clock and bus width).
 //   ch3_dns_bench [nx ny nz] [steps] [threads] [cpu|gpu]   (default 320 200 200, 10, 2, cpu)
 #include <algorithm>
 #include <cstdio>
@@ -49,11 +50,13 @@ constexpr double kStepPasses = 40.0;
 // spectrum counts as one real field): 28 passes; the rest of the step is the other 36 passes.
 constexpr double kPoissonPasses = 28.0;
 constexpr double kGpuOtherPasses = kStepPasses - 4.0;
-constexpr double kH100Bandwidth = 3.35e12;  // H100 SXM HBM3 peak [B/s]
 
 int bench_gpu(const Grid& g, FractionalStep& dns, int steps) {
   DuctStatistics stats(g, dns.flow().nu, {});
   GpuDns gpu(dns, stats);
+  const GpuDeviceInfo device = gpu_device_info();
+  const double peak = device.peak_bandwidth_B_s;
+  std::printf("device %s, peak memory bandwidth %.2f TB/s\n", device.name.c_str(), peak * 1e-12);
   std::printf("GPU state %.2f GB\n", double(gpu.device_bytes()) * 1e-9);
   for (int s = 0; s < 3; ++s) gpu.advance();  // Euler start step and warm-up
   Stopwatch run;
@@ -68,15 +71,15 @@ int bench_gpu(const Grid& g, FractionalStep& dns, int steps) {
               gpu.dt());
   std::printf("Poisson solve        %.3f ms  (%.0f %% of the step; incl. the divergence kernel)\n",
               per_solve * 1e3, 100.0 * per_solve / per_step);
-  std::printf("Poisson traffic      %.2f GB counted: %.0f GB/s = %.0f %% of 3.35 TB/s\n",
+  std::printf("Poisson traffic      %.2f GB counted: %.0f GB/s = %.0f %% of the peak\n",
               poisson_bytes * 1e-9, poisson_bytes / per_solve * 1e-9,
-              100.0 * poisson_bytes / per_solve / kH100Bandwidth);
-  std::printf("other kernels        %.3f ms, %.2f GB counted: %.0f GB/s = %.0f %% of 3.35 TB/s\n",
+              100.0 * poisson_bytes / per_solve / peak);
+  std::printf("other kernels        %.3f ms, %.2f GB counted: %.0f GB/s = %.0f %% of the peak\n",
               other * 1e3, step_bytes * 1e-9, step_bytes / other * 1e-9,
-              100.0 * step_bytes / other / kH100Bandwidth);
-  std::printf("whole step           %.0f GB/s = %.0f %% of 3.35 TB/s\n",
+              100.0 * step_bytes / other / peak);
+  std::printf("whole step           %.0f GB/s = %.0f %% of the peak\n",
               (step_bytes + poisson_bytes) / per_step * 1e-9,
-              100.0 * (step_bytes + poisson_bytes) / per_step / kH100Bandwidth);
+              100.0 * (step_bytes + poisson_bytes) / per_step / peak);
   const HistoryValues h = gpu.history();
   std::printf("max |div| after step %.3e 1/s (relative %.1e)\n", h.max_divergence,
               h.max_divergence * g.dy / h.max_velocity);

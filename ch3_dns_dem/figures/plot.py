@@ -6,13 +6,16 @@
 An `mms` run gives fig3_1.png; a `duct_single_phase` run gives fig3_2b.png (mean secondary flow),
 fig3_3.png (two-point correlations R_ww), fig3_4.png … fig3_7.png (quadrant-averaged profiles of
 U, u_rms, V, v_rms at five z/h, normalised by the centreline velocity u_c as in the thesis) and
-history.png (transition to turbulence). The instantaneous field of Fig. 3.2a is vtk/flow.pvd (open
+history.png (transition to turbulence), and fig3_wall_units.png: the wall-bisector profile (z/h = 0.5)
+in wall units against the law of the wall, the comparison Gavrilakis (1992) makes with plane
+channel data (its numbers are printed). The instantaneous field of Fig. 3.2a is vtk/flow.pvd (open
 it in ParaView). PNGs go to RUN_FOLDER/figures/.
 """
 import csv
 import glob
 import os
 import sys
+import tomllib
 
 import matplotlib
 
@@ -104,6 +107,10 @@ def plot_duct(run, out):
         fig.tight_layout()
         fig.savefig(os.path.join(out, name), dpi=120)
 
+    bisector = [path for path in profiles if abs(read(path)["z_over_h"][0] - 0.5) < 1e-6]
+    if bisector:
+        plot_wall_units(read(bisector[0]), read_case_viscosity(run), out)
+
     hist = read(os.path.join(run, "series", "history.csv"))
     fig, axes = plt.subplots(3, 1, figsize=(7, 7), sharex=True)
     axes[0].plot(hist["t_s"], hist["bulk_velocity_m_s"])
@@ -116,6 +123,41 @@ def plot_duct(run, out):
     fig.suptitle("Transition of the perturbed laminar duct flow (Re_tau = 300)")
     fig.tight_layout()
     fig.savefig(os.path.join(out, "history.png"), dpi=120)
+
+
+def read_case_viscosity(run):
+    """Kinematic viscosity [m²/s] from the run's case.toml ([fluid] viscosity)."""
+    with open(os.path.join(run, "case.toml"), "rb") as f:
+        return tomllib.load(f)["fluid"]["viscosity"]
+
+
+def plot_wall_units(p, nu, out):
+    """Wall-bisector profile in wall units of the local wall shear (U = a y + b y² fitted through
+    the wall and the first three cells), against U+ = y+ and the log law 2.5 ln y+ + 5.5."""
+    y, U = p["y_m"], p["U_m_s"]
+    slope = np.linalg.lstsq(np.vstack([y[:3], y[:3] ** 2]).T, U[:3], rcond=None)[0][0]
+    u_tau = np.sqrt(nu * slope)
+    yp = y * u_tau / nu
+    rms = {k: p[k + "_rms_m_s"] / u_tau for k in "uvw"}
+    peak = int(np.argmax(rms["u"]))
+    print("wall bisector: local u_tau %.5f m/s, peak u_rms+ %.2f at y+ %.1f, U+ at y+ = 100: %.2f "
+          "(log law %.2f)" % (u_tau, rms["u"][peak], yp[peak], np.interp(100, yp, U / u_tau),
+                              2.5 * np.log(100) + 5.5))
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4))
+    axes[0].semilogx(yp, U / u_tau, "-", label="this DNS, z/h = 0.5")
+    axes[0].semilogx(yp[yp < 12], yp[yp < 12], "k:", label="U+ = y+")
+    axes[0].semilogx(yp[yp > 20], 2.5 * np.log(yp[yp > 20]) + 5.5, "k--", label="2.5 ln y+ + 5.5")
+    axes[0].set_xlabel("y+")
+    axes[0].set_ylabel("U+")
+    axes[0].legend()
+    for k, label in zip("uvw", ["u_rms+ (streamwise)", "v_rms+ (wall-normal)", "w_rms+ (spanwise)"]):
+        axes[1].plot(yp, rms[k], label=label)
+    axes[1].set_xlabel("y+")
+    axes[1].set_ylabel("rms / u_tau")
+    axes[1].legend()
+    fig.suptitle("Wall bisector in wall units (local u_tau = %.4f m/s)" % u_tau)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "fig3_wall_units.png"), dpi=120)
 
 
 def main(runs):

@@ -326,6 +326,16 @@ std::string gpu_unavailable_reason() {
   return "";
 }
 
+GpuDeviceInfo gpu_device_info() {
+  if (!gpu_unavailable_reason().empty()) return {};
+  cudaDeviceProp prop{};
+  int clock_khz = 0, bus_bits = 0;
+  check(cudaGetDeviceProperties(&prop, 0), "cudaGetDeviceProperties");
+  check(cudaDeviceGetAttribute(&clock_khz, cudaDevAttrMemoryClockRate, 0), "memory clock");
+  check(cudaDeviceGetAttribute(&bus_bits, cudaDevAttrGlobalMemoryBusWidth, 0), "memory bus width");
+  return {prop.name, 2.0 * clock_khz * 1e3 * bus_bits / 8.0};  // double data rate
+}
+
 void require_gpu() {
   const std::string why = gpu_unavailable_reason();
   if (!why.empty()) throw InputError("--device", "gpu", "cpu here: " + why);

@@ -28,6 +28,13 @@ namespace pfdem::ch3 {
 
 // Empty when a CUDA device can be used; otherwise why not (no CUDA build, no device).
 std::string gpu_unavailable_reason();
+// Name and peak memory bandwidth [B/s] (2 × memory clock × bus width) of device 0, the bound
+// ch3_dns_bench reports against; {"", 0} without a GPU.
+struct GpuDeviceInfo {
+  std::string name;
+  double peak_bandwidth_B_s = 0;
+};
+GpuDeviceInfo gpu_device_info();
 // Throws InputError("--device", "gpu", …) when gpu_unavailable_reason() is not empty.
 void require_gpu();
 

@@ -9,6 +9,8 @@ std::string gpu_unavailable_reason() {
   return "this build has no CUDA (nvcc was not found by CMake)";
 }
 
+GpuDeviceInfo gpu_device_info() { return {}; }
+
 void require_gpu() { throw InputError("--device", "gpu", "cpu: " + gpu_unavailable_reason()); }
 
 // No device state without CUDA: the constructors throw before any member could be used.
