@@ -77,7 +77,7 @@ def plot_snapshots(run, case, dim, figname):
         ax.set_ylabel("y (mm)")
     handles = [plt.Line2D([], [], ls="", marker="o", color=colour(case, n), label=n) for n in names]
     axes.flat[0].legend(handles=handles, loc="upper left", ncols=len(handles), fontsize=8)
-    fig.suptitle(f"{figname}: particle distributions ({'x–y view' if dim == 3 else '2D'})\n{run.name}",
+    fig.suptitle(f"{figname}: particle distributions ({'x–y view' if dim == 3 else '2D'})\n{run.resolve().name}",
                  fontsize=10)
     out = run / "figures" / f"{figname}.png"
     fig.savefig(out, dpi=110)
@@ -94,7 +94,7 @@ def plot_die_fill(run, case, figname):
                 color=colour(case, name))
     ax.set_xlabel("t (s)")
     ax.set_ylabel("mass in the die / mass of the species")
-    ax.set_title(f"Die filling ({run.name})")
+    ax.set_title(f"Die filling ({run.resolve().name})")
     ax.grid(alpha=0.3)
     ax.legend()
     fig.tight_layout()
