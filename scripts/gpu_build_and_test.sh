@@ -90,18 +90,27 @@ case "$stage" in
     run_gpu $runs/die2d_60000-gpu --case die2d_60000 --bench 200000 --bench-cpu-steps 200 \
             --set run.end_time=0.178 --set 'run.snapshots=[0.0575, 0.178]'
     ;;
-  profile)  # the probe of each case under Nsight Compute, which profiles only the kernels of one
-    # rebuild + 16 steps at the moment (GpuDem::advance_profiled; --profile-from-start off)
+  profile)  # Nsight Compute on each case at its moment. ncu intercepts every launch even where it
+    # does not profile (9e3 instead of 3.7e4 steps/s), so the case first runs to the moment without
+    # it; then, from that run's final checkpoint, 1 µs further under ncu, whose speed-up row
+    # profiles one rebuild + 16 steps (GpuDem::advance_profiled; --profile-from-start off).
     command -v ncu
     for spec in ${PFDEM_PROFILE_CASES:-die2d_60000:0.0575 die3d_20000:0.02454}; do
       set -- ${spec/:/ }
-      timeout -s INT "${PFDEM_PROBE_SECONDS:-170}" \
+      folder=$runs/$1-ncu
+      timeout -s INT "${PFDEM_PROBE_SECONDS:-170}" $bin --case "$1" --sim gpu --threads "$threads" \
+        --set run.end_time="$2" --set "run.snapshots=[$2]" --set "speedup.moments=[]" \
+        --overwrite --out "$folder" || { echo "$1: run to $2 s stopped"; continue; }
+      moment=$(awk -v t="$2" 'BEGIN { printf "%.9g", t + 1e-6 }')
+      end=$(awk -v t="$2" 'BEGIN { printf "%.9g", t + 2e-6 }')
+      timeout -s INT 120 \
         ncu --profile-from-start off --graph-profiling node --launch-count 40 \
           --section SpeedOfLight --section MemoryWorkloadAnalysis --section Occupancy \
           --section LaunchStats --csv --page details \
-          $bin --case "$1" --sim gpu --threads "$threads" --bench 100000 --bench-cpu-steps 200 \
-               --set run.end_time="$2" --set "run.snapshots=[$2]" --set "speedup.moments=[$2]" \
-               --overwrite --out "$runs/$1-ncu" > "$out/ncu_$1.csv" || echo "$1 profile stopped"
+          $bin --case "$1" --sim gpu --threads "$threads" --bench 1000 --bench-cpu-steps 20 \
+               --restart "$folder/checkpoint" --set run.end_time="$end" --set "run.snapshots=[$end]" \
+               --set "speedup.moments=[$moment]" --out "$folder" > "$out/ncu_$1.csv" \
+        || echo "$1 profile stopped"
     done
     pack $runs/*-ncu
     ;;
