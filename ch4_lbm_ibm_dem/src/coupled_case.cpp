@@ -92,6 +92,11 @@ CoupledCase load_case(const Config& c, const std::string& name) {
   k.internal_fluid = c.choice("ibm.internal_fluid", "lattice", {"lattice", "none"}) == "lattice"
                          ? InternalFluid::lattice
                          : InternalFluid::none;
+  // Near-wall spreading (ibm::WallSpreading): renormalize keeps all of a point's force in the
+  // fluid; absorb leaves the part beyond a wall to the wall.
+  k.wall_spreading = c.choice("ibm.wall_spreading", "renormalize", {"renormalize", "absorb"}) == "absorb"
+                         ? ibm::WallSpreading::absorb
+                         : ibm::WallSpreading::renormalize;
 
   dem::Material wall;
   wall.name = "wall";

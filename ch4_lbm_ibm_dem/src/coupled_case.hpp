@@ -11,6 +11,7 @@
 #include "pfdem/core/units.hpp"
 #include "pfdem/core/vec.hpp"
 #include "pfdem/dem/material.hpp"
+#include "pfdem/ibm/cosine_delta.hpp"
 #include "pfdem/lbm/boundaries.hpp"
 
 namespace pfdem::ch4 {
@@ -52,6 +53,7 @@ struct CoupledCase {
   // give almost identical results).
   double marker_spacing_lu = 0.29;
   InternalFluid internal_fluid = InternalFluid::lattice;
+  ibm::WallSpreading wall_spreading = ibm::WallSpreading::renormalize;
   // Particles.
   std::vector<dem::Material> materials;  // wall material is index 0 ("wall")
   std::vector<DiscSpec> discs;

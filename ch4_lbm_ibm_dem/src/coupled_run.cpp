@@ -125,10 +125,29 @@ class CoupledRun {
     if (solver_.steps() % 200 == 0) {
       const double mach = lbm::lattice_mach(solver_.fluid().max_speed());
       if (!(mach <= lbm::mach_limit))
-        throw RuntimeFailure(format("lattice Mach number {} (limit {}) at t = {} s (step {}): the "
-                                    "flow is too fast for this lattice (smaller dx or larger tau)",
-                                    mach, lbm::mach_limit, solver_.time_s(), solver_.steps()));
+        throw RuntimeFailure(format("lattice Mach number {} (limit {}) at t = {} s (step {}), {}: "
+                                    "the flow is too fast for this lattice (smaller dx or larger tau)",
+                                    mach, lbm::mach_limit, solver_.time_s(), solver_.steps(),
+                                    where_fastest()));
     }
+  }
+
+  // "node (i, j) at (x, y) m, disc k nearest (centre d m away, speed |u| m/s, overlap …)": where
+  // a blow-up starts, for the error message.
+  std::string where_fastest() const {
+    const auto& fluid = solver_.fluid();
+    const auto node = fluid.grid().coordinates(fluid.fastest_cell());
+    const double dx = plan_.setup.dx_m;
+    const Vec2 at((node[0] + 0.5) * dx, (node[1] + 0.5) * dx);
+    std::string text = format("node ({}, {}) at ({}, {}) m", node[0], node[1], at.x(), at.y());
+    const auto& P = solver_.dem().particles;
+    if (P.size() == 0) return text;
+    size_t nearest = 0;
+    for (size_t i = 1; i < P.size(); ++i)
+      if ((P.position[i] - at).norm() < (P.position[nearest] - at).norm()) nearest = i;
+    return text + format(", disc {} nearest (centre {} m away, speed {} m/s, largest overlap so "
+                         "far {} of a radius)", nearest, (P.position[nearest] - at).norm(),
+                         P.velocity[nearest].norm(), solver_.max_overlap_ratio());
   }
 
   // Stops a run whose disc is about to leave through an open face (the DKT channel bottom).

@@ -149,7 +149,8 @@ void CoupledSolver::exchange_momentum() {
         }
       const Vec2& u = points_.velocity[l];
       g_lu_[l] = Vec2(2.0 * (r * u.x() - px), 2.0 * (r * u.y() - py));
-      const auto delta = ibm::delta_stencils(*fluid_, x);
+      double kept = 1.0;  // the rest of the force goes to the walls (absorb)
+      const auto delta = ibm::spreading_stencils(*fluid_, x, case_.wall_spreading, kept);
       PointSpread& s = spread_[l];
       s.force = g_lu_[l] * points_.weight[l];
       s.size_x = delta[0].size;

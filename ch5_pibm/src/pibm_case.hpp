@@ -13,6 +13,7 @@
 #include "pfdem/core/config.hpp"
 #include "pfdem/core/vec.hpp"
 #include "pfdem/dem/material.hpp"
+#include "pfdem/ibm/cosine_delta.hpp"
 #include "pfdem/lbm/boundaries.hpp"
 
 namespace pfdem::ch5 {
@@ -39,8 +40,8 @@ enum class DemTimeStep {
   density    // the thesis's density enlargement (§4.2): contacts see λ× the inertia, Δt_R ∝ √λ
 };
 
-// The PIBM point's spreading stencil beside a wall (pibm_solver.hpp).
-enum class WallSpreading { absorb, renormalize };
+// The PIBM point's spreading stencil beside a wall (common/ibm/immersed_boundary.hpp).
+using ibm::WallSpreading;
 
 struct PibmCase {
   std::string name;

@@ -18,29 +18,6 @@ namespace pfdem::ch5 {
 
 namespace {
 
-// The cosine-delta stencil of a PIBM point (ibm::delta_stencils, Eq. 5.10-5.11). common/ibm drops
-// the nodes beyond a wall and rescales the rest to sum 1; with `absorb`, the dropped part is
-// instead left to the wall: the kept nodes take their plain δ_h weights (Eq. 5.11), so a point
-// within two spacings of a no-slip wall moves less fluid and the wall takes the rest of its
-// force (a crude Blake image). Returns the stencil and sets `kept` to the fraction spread.
-template <class L>
-std::array<ibm::AxisStencil<4>, L::dim> spreading_stencils(const lbm::Fluid<L>& fluid, const Vec<L::dim>& x,
-                                                           bool absorb, double& kept) {
-  auto axes = ibm::delta_stencils(fluid, x);
-  kept = 1.0;
-  if (!absorb) return axes;
-  for (int a = 0; a < L::dim; ++a) {
-    if (fluid.boundaries().periodic(a)) continue;
-    double sum = 0;
-    for (int k = 0; k < axes[size_t(a)].size; ++k) {
-      axes[size_t(a)].weight[size_t(k)] = ibm::cosine_delta(axes[size_t(a)].node[size_t(k)] - x[a]);
-      sum += axes[size_t(a)].weight[size_t(k)];
-    }
-    kept *= sum;
-  }
-  return axes;
-}
-
 template <int Dim>
 Vec<Dim> head(const Vec3& x) {
   return x.head<Dim>();
@@ -243,12 +220,11 @@ void PibmSolver<L>::spread() {
     // Eq. 5.9-5.11 at the positions the populations were interpolated at (the DEM has moved the
     // particles since), so interpolation and spreading use the same stencil.
     to_walls_ = V::Zero();
-    const bool absorb = case_.wall_spreading == WallSpreading::absorb;
     for (size_t i : pibm_) {
       const double depth = dim == 2 ? 2 * P.radius[i] : 1.0;
       const V spread_lu = -fluid_force_[i] / lbm::force_unit_n<dim>(scale_, depth);
       double kept = 1.0;
-      ibm::for_each_node(fluid_->grid(), spreading_stencils(*fluid_, start_lu_[i], absorb, kept),
+      ibm::for_each_node(fluid_->grid(), ibm::spreading_stencils(*fluid_, start_lu_[i], case_.wall_spreading, kept),
                          [&](std::size_t cell, double d) { fluid_->add_force(cell, spread_lu * d); });
       to_walls_ += (1.0 - kept) * spread_lu;
     }

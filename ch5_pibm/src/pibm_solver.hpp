@@ -31,7 +31,7 @@
 // rescales the others, which concentrates a near-wall point's force on fewer nodes and lets it
 // drag more fluid along, so particles next to a wall settle faster than in the bulk: the
 // opposite of wall hindrance. With "absorb" (default) the kept nodes keep their plain weights
-// and the wall takes the rest (see spreading_stencils in the .cpp); "renormalize" is common/ibm's.
+// and the wall takes the rest (ibm::spreading_stencils); "renormalize" is the other choice.
 //
 // Buoyancy: the lattice fluid has no hydrostatic pressure, so −m_f g is added to each particle.
 //

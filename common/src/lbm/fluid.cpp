@@ -201,6 +201,18 @@ double Fluid<L>::max_speed() const {
 }
 
 template <class L>
+std::size_t Fluid<L>::fastest_cell() const {
+  std::size_t fastest = 0;
+  double max = -1.0;
+  for (std::size_t c = 0; c < cells_; ++c)
+    if (const double speed = velocity(c).norm(); speed > max) {
+      max = speed;
+      fastest = c;
+    }
+  return fastest;
+}
+
+template <class L>
 void Fluid<L>::check_mach() const {
   check_lattice_mach(max_speed(), "lattice Mach number");
 }

@@ -76,4 +76,40 @@ TEST(IbmConservation, D3Q15SphereAndPibmParticles) {
   check<D3Q15>(box, points, bodies, "closed box");
 }
 
+// Near-wall spreading (ibm::spreading_stencils): away from walls both modes are the plain delta;
+// at a wall `renormalize` gives the fluid all of a point's force and `absorb` the fraction of its
+// δ_h weights that lie inside (the rest belongs to the wall), with each kept node's weight as far
+// from the wall.
+TEST(WallSpreading, RenormalizeKeepsAllAbsorbKeepsThePlainWeights) {
+  Boundaries<2> walls;
+  for (int a = 0; a < 2; ++a) walls.set(a, BoundaryType::wall);
+  Fluid<D2Q9> fluid(Grid<2>({12, 12}), 0.7, walls);
+  for (double y : {6.3, 0.2, -0.4}) {  // bulk, one node in, at the wall (node 0 at 0, wall at −½)
+    const pfdem::Vec2 x(5.7, y);
+    double kept_renormalized = 0, kept_absorbed = 0;
+    const auto r = spreading_stencils(fluid, x, WallSpreading::renormalize, kept_renormalized);
+    const auto a = spreading_stencils(fluid, x, WallSpreading::absorb, kept_absorbed);
+    double sum_r = 0, sum_a = 0, plain = 0;
+    for (int k = 0; k < r[1].size; ++k) sum_r += r[1].weight[k];
+    for (int k = 0; k < a[1].size; ++k) {
+      sum_a += a[1].weight[k];
+      EXPECT_DOUBLE_EQ(a[1].weight[k], cosine_delta(a[1].node[k] - y));
+    }
+    for (int i = int(std::floor(y)) - 1; i <= int(std::floor(y)) + 2; ++i)
+      if (i >= 0) plain += cosine_delta(i - y);
+    std::printf("point at y = %+.1f lu: renormalize keeps %.4f, absorb keeps %.4f\n", y,
+                kept_renormalized, kept_absorbed);
+    EXPECT_EQ(kept_renormalized, 1.0);
+    EXPECT_NEAR(sum_r, 1.0, 1e-15);
+    EXPECT_NEAR(kept_absorbed, sum_a, 1e-15);  // the x weights sum to 1 at x = 5.7
+    EXPECT_NEAR(kept_absorbed, plain, 1e-15);
+    if (y > 2) {
+      EXPECT_NEAR(kept_absorbed, 1.0, 1e-15);
+    }
+    if (y < 0) {
+      EXPECT_LT(kept_absorbed, 0.6);
+    }
+  }
+}
+
 }  // namespace

@@ -13,6 +13,15 @@
 
 namespace pfdem::ibm {
 
+// How a point within two spacings of a wall spreads its force (DESIGN §5.3 leaves it open):
+//  renormalize: the nodes beyond the wall are dropped and the kept δ_h weights rescaled to sum 1
+//    (cosine_delta_stencil), so the fluid gets all that the body loses;
+//  absorb: the kept nodes keep their plain weights (Eq. 4.11 / 5.11) and the part beyond the
+//    wall is left to the wall (a crude image of the point). A point at the wall then does not
+//    pile its force onto the first row of nodes, which made the momentum-exchange feedback
+//    unstable under a disc pressed into the floor (ch4 sediment_504 at t = 44 s, Mach 0.31).
+enum class WallSpreading { renormalize, absorb };
+
 inline double cosine_delta(double a) {
   return std::abs(a) <= 2.0 ? 0.25 * (1.0 + std::cos(0.5 * std::numbers::pi * a)) : 0.0;
 }

@@ -39,6 +39,26 @@ std::array<AxisStencil<4>, L::dim> delta_stencils(const lbm::Fluid<L>& fluid,
   return axes;
 }
 
+// The spreading stencil of a point at x_lu; `kept` is set to the fraction of its force that
+// reaches the fluid (1 with renormalize), the rest belongs to the walls.
+template <class L>
+std::array<AxisStencil<4>, L::dim> spreading_stencils(const lbm::Fluid<L>& fluid, const Vec<L::dim>& x_lu,
+                                                      WallSpreading mode, double& kept) {
+  auto axes = delta_stencils(fluid, x_lu);
+  kept = 1.0;
+  if (mode == WallSpreading::renormalize) return axes;
+  for (int a = 0; a < L::dim; ++a) {
+    if (fluid.boundaries().periodic(a)) continue;
+    double sum = 0;
+    for (int k = 0; k < axes[a].size; ++k) {
+      axes[a].weight[k] = cosine_delta(axes[a].node[k] - x_lu[a]);
+      sum += axes[a].weight[k];
+    }
+    kept *= sum;
+  }
+  return axes;
+}
+
 // Steps 1-4 above for every point; returns the load on each of `bodies` bodies (ids 0..bodies−1).
 template <class L>
 std::vector<BodyLoad<L::dim>> apply_momentum_exchange(lbm::Fluid<L>& fluid,

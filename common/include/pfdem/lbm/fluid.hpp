@@ -87,6 +87,7 @@ class Fluid {
   double total_mass() const;          // Σ ρ over all nodes
   Vec<dim> total_momentum() const;    // Σ Σ f e over all nodes (without the half force)
   double max_speed() const;           // max |u| (lattice units)
+  std::size_t fastest_cell() const;   // the node of max |u| (the first, if several)
   void check_mach() const;            // check_lattice_mach(max_speed(), "lattice Mach number")
 
   // --- evolution ----------------------------------------------------------------------------
