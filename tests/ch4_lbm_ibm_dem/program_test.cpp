@@ -66,7 +66,9 @@ TEST(Ch4Program, BadInputExitsTwoNamingTheKey) {
 
 // A run that blows up (here: 60 × gravity slams the disc into the bottom wall, overlap > 10 % of
 // a radius, at t ≈ 0.03 s) exits 1 saying what, when, and which checkpoint is the last good one,
-// and that checkpoint exists (one is written at the start).
+// and that checkpoint exists (one is written at the start). Which check fires first, the overlap
+// or the disc leaving the box, is decided by round-off (the disc starts on the cavity's axis of
+// symmetry and the blow-up amplifies the asymmetry): either is a correct report.
 TEST(Ch4Program, BlowUpReportsAndKeepsTheLastGoodCheckpoint) {
   const std::string out = scratch("blowup");
   const Result r = run("--case cavity_settling --quick --set lattice.ny=100 "
@@ -74,7 +76,9 @@ TEST(Ch4Program, BlowUpReportsAndKeepsTheLastGoodCheckpoint) {
                        "--set run.snapshots=[] --out " + out);
   std::printf("%s\n", r.output.c_str());
   ASSERT_EQ(r.code, 1) << r.output;
-  EXPECT_NE(r.output.find("run failed: overlap reached"), std::string::npos) << r.output;
+  EXPECT_TRUE(r.output.find("run failed: overlap reached") != std::string::npos ||
+              r.output.find("run failed: particle 0 left the domain") != std::string::npos)
+      << r.output;
   EXPECT_NE(r.output.find("t = "), std::string::npos) << r.output;
   const size_t at = r.output.find("last good checkpoint: ");
   ASSERT_NE(at, std::string::npos) << r.output;

@@ -133,7 +133,7 @@ void Fluid<L>::set_populations(const std::vector<double>& f) {
   if (f.size() != f_.size())
     throw InputError("populations", std::to_string(f.size()) + " values",
                      std::to_string(f_.size()) + " (q x cells of this lattice)");
-  f_ = f;
+  f_.assign(f.begin(), f.end());
 }
 
 template <class L>
@@ -239,78 +239,95 @@ void Fluid<L>::sweep() {
                                 ? forced[0] == '1'
                                 : 2 * f_.size() * sizeof(double) > (std::size_t{32} << 20);
   pool_->parallel_for(cells_ / n0, [&](std::size_t row_begin, std::size_t row_end, int) {
-    const std::size_t cells = cells_;
+    const std::size_t cells = cells_, run = n0 + 2;
     const double* __restrict src = f_.data();
-    double* __restrict dst = f_next_.data();
-    std::array<double, q> f;
-    constexpr std::size_t chunk = q <= 9 ? 256 : 128;  // q·chunk·8 B: 18 KB (D2Q9), 15 KB (D3Q15)
-    alignas(64) double buffer[q][chunk];
+    // One row post-collision, post[i·run + 1 + x] = f*_i of node x, with a spare slot at either
+    // end for the periodic wrap along x (stream_row); rho[x] the node's density. A row of D3Q15
+    // at n = 96 takes 12 KB (stays in L1), of D2Q9 at n = 1024 74 KB (in L2): whole rows measured
+    // faster than L1-sized pieces of a row, whose shifted copies split cache lines between pieces.
+    std::vector<double> post_buffer(q * run), rho_buffer(n0);
+    double* __restrict post = post_buffer.data();
+    double* __restrict rho = rho_buffer.data();
     for (std::size_t row = row_begin; row < row_end; ++row) {
       const std::size_t base = row * n0;
-      std::array<int, dim> x = grid_.coordinates(base);
-      bool inner_row = true;  // no face touched except along x
-      for (int a = 1; a < dim; ++a) inner_row = inner_row && x[a] > 0 && x[a] < grid_.n[a] - 1;
-      const int x_fast_end = inner_row ? n0 - 1 : 0;
-      for (x[0] = 0; x[0] < n0; x[0] = (x[0] == 0 && inner_row) ? x_fast_end : x[0] + 1) {
-        const std::size_t cell = base + x[0];
-        for (int i = 0; i < q; ++i) f[i] = src[i * cells + cell];
-        const double rho = collision(f, cell);
-        push_at_faces(f, rho, cell, x);
-      }
-      if (!inner_row) continue;
-      // Bulk of the row: every neighbour is inside the box, streaming is a fixed shift. The loops
-      // over directions (here and in bgk.hpp, guo_forcing.hpp, moments.hpp) are unrolled in full
-      // so that GCC vectorises this loop across nodes; for q = 15 and 19 it would not by itself
-      // (D3Q15 runs twice as fast with the pragmas). The row is collided in chunks into a
-      // buffer that stays in L1, and each direction's chunk is then streamed to its shifted
-      // place in B with non-temporal stores (stream_copy).
-      for (std::size_t c0 = base + 1; c0 < base + n0 - 1; c0 += chunk) {
-        const std::size_t len = std::min<std::size_t>(chunk, base + n0 - 1 - c0);
+      // The loops over directions (here and in bgk.hpp, guo_forcing.hpp, moments.hpp) are
+      // unrolled in full so that GCC vectorises this loop across the nodes of the row; for
+      // q = 15 and 19 it would not by itself (D3Q15 runs twice as fast with the pragmas).
 #pragma GCC ivdep
-        for (std::size_t k = 0; k < len; ++k) {
-          const std::size_t cell = c0 + k;
+      for (int x = 0; x < n0; ++x) {
+        std::array<double, q> f;
 #pragma GCC unroll 32
-          for (int i = 0; i < q; ++i) f[i] = src[i * cells + cell];
-          collision(f, cell);
+        for (int i = 0; i < q; ++i) f[i] = src[i * cells + base + x];
+        rho[x] = collision(f, base + x);
 #pragma GCC unroll 32
-          for (int i = 0; i < q; ++i) buffer[i][k] = f[i];
-        }
-        for (int i = 0; i < q; ++i)
-          stream_copy(dst + i * cells + c0 + offset[i], buffer[i], len, non_temporal);
+        for (int i = 0; i < q; ++i) post[i * run + 1 + x] = f[i];
       }
+      stream_row(row, post, rho, non_temporal);
     }
     store_fence();
   });
 }
 
 template <class L>
-void Fluid<L>::push_at_faces(const std::array<double, q>& f, double rho, std::size_t cell,
-                             const std::array<int, dim>& x) {
+void Fluid<L>::stream_row(std::size_t row, double* post, const double* rho, bool non_temporal) {
+  const int n0 = grid_.n[0];
+  const std::size_t run = n0 + 2, base = row * n0;
+  double* dst = f_next_.data();
+  // Halfway bounce-back (boundaries.hpp): f*_i of a node next to a wall moving at u_w comes back
+  // to the node as f_ī − 2 w_i ρ (e_i·u_w)/c_s².
+  auto reflected = [](int i, double f, double density, double cu) {
+    return f - 2.0 * L::w[i] * density * cu / L::cs2;
+  };
+  auto along = [](int i, const std::array<double, dim>& u) {
+    double cu = 0.0;
+    for (int a = 0; a < dim; ++a) cu += L::c[i][a] * u[a];
+    return cu;
+  };
+  const std::array<int, dim> x = grid_.coordinates(base);
   for (int i = 0; i < q; ++i) {
-    std::array<int, dim> to;
-    bool wall = false, open = false;
-    const std::array<double, dim>* wall_velocity = nullptr;
-    for (int a = 0; a < dim; ++a) {
-      to[a] = x[a] + L::c[i][a];
+    double* p = post + i * run;  // p[1 + x]: f*_i of node x
+    // The faces that the row's links in direction i cross along y (and z): the same for every
+    // node of the row. A wall wins over the other faces (the highest axis's wall velocity), then
+    // an open face.
+    std::array<int, dim> to = x;
+    const Face<dim>* wall = nullptr;
+    bool open = false;
+    for (int a = 1; a < dim; ++a) {
+      to[a] += L::c[i][a];
       const int side = to[a] < 0 ? 0 : (to[a] >= grid_.n[a] ? 1 : -1);
       if (side < 0) continue;
       const Face<dim>& face = boundaries_.face(a, side);
       switch (face.type) {
         case BoundaryType::periodic: to[a] += side == 0 ? grid_.n[a] : -grid_.n[a]; break;
-        case BoundaryType::wall:
-          wall = true;
-          wall_velocity = &face.wall_velocity_lu;  // the highest axis wins (boundaries.hpp)
-          break;
+        case BoundaryType::wall: wall = &face; break;
         case BoundaryType::open: open = true; break;
       }
     }
-    if (wall) {
-      double cu = 0.0;
-      for (int a = 0; a < dim; ++a) cu += L::c[i][a] * (*wall_velocity)[a];
-      f_next_[L::opposite[i] * cells_ + cell] = f[i] - 2.0 * L::w[i] * rho * cu / L::cs2;
-    } else if (!open) {
-      f_next_[i * cells_ + grid_.index(to)] = f[i];
+    if (wall) {  // the whole row reflects into itself
+      const double cu = along(i, wall->wall_velocity_lu);
+      for (int k = 0; k < n0; ++k) p[1 + k] = reflected(i, p[1 + k], rho[k], cu);
+      stream_copy(dst + L::opposite[i] * cells_ + base, p + 1, n0, non_temporal);
+      continue;
     }
+    // Along x only the end node's link (x + e_ix outside the box) can cross a face.
+    const int cx = L::c[i][0];
+    bool wrap = false;
+    if (cx != 0) {
+      const int end = cx > 0 ? n0 - 1 : 0;
+      const Face<dim>& face = boundaries_.face(0, cx > 0 ? 1 : 0);
+      if (face.type == BoundaryType::wall)
+        dst[L::opposite[i] * cells_ + base + end] =
+            reflected(i, p[1 + end], rho[end], along(i, face.wall_velocity_lu));
+      wrap = face.type == BoundaryType::periodic && !open;
+      if (wrap) p[1 + end - cx * n0] = p[1 + end];  // the spare slot read by x' = end + e_ix ∓ n0
+    }
+    if (open) continue;  // dropped: fill_open_faces supplies the populations entering there
+    // Node x goes to x' = x + e_ix of the target row, so x' reads p[1 + x' − e_ix]. With the
+    // wrap the copy is the whole target row: on 64-byte aligned rows (n0 a multiple of 8) every
+    // cache line of B is then written by one run of non-temporal stores.
+    const int first = wrap || cx <= 0 ? 0 : 1, count = wrap ? n0 : n0 - (cx != 0);
+    stream_copy(dst + i * cells_ + grid_.index(to) + first, p + 1 - cx + first, count,
+                non_temporal);
   }
 }
 

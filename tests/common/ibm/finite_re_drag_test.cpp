@@ -70,7 +70,7 @@ double channel_drag(int d, bool ibm, int steps) {
       // After streaming, the population a fluid node pushed into the disc is reflected back to
       // it (halfway bounce-back on a resting disc); the nodes inside are never read.
       fluid.step();
-      f = fluid.populations();
+      f.assign(fluid.populations().begin(), fluid.populations().end());
       drag = 0.0;
       for (const Link& l : links) {
         const int o = D2Q9::opposite[l.i];

@@ -24,8 +24,8 @@ class CheckpointWriter {
     static_assert(is_plain_data_v<T>);
     append(&value, sizeof(T));
   }
-  template <typename T>
-  void put_vector(const std::vector<T>& v) {
+  template <typename T, typename Allocator>
+  void put_vector(const std::vector<T, Allocator>& v) {
     static_assert(is_plain_data_v<T>);
     put<uint64_t>(v.size());
     append(v.data(), v.size() * sizeof(T));

@@ -2,11 +2,13 @@
 // boundaries and one fused collide-and-stream step.
 //
 // Layout and step, chosen for memory bandwidth: structure of arrays f[α][cell] (each direction a
-// contiguous array, x fastest), two lattices A and B. A step reads every node's q populations
-// from A once, collides them in registers and pushes each post-collision population to its
-// neighbour in B (or reflects/drops it at a face), then swaps A and B: q·8 bytes read and q·8
+// contiguous array, x fastest, 64-byte aligned), two lattices A and B. A step takes the lattice a
+// row (an x-run of nodes) at a time: it reads the row's q populations from A once, collides the
+// nodes (vectorised across the row) into a row buffer that stays in cache, then copies each
+// direction's run of the buffer to its shifted row in B (or reflects/drops it where the links
+// cross a face: decided per row, not per node), then swaps A and B: q·8 bytes read and q·8
 // written per node, the minimum for a two-lattice scheme. For lattices beyond the caches
-// (A + B > 32 MiB) the writes to B are non-temporal stores, which skip the read-for-ownership of
+// (A + B > 32 MiB) the copies to B are non-temporal stores, which skip the read-for-ownership of
 // each written line (otherwise a third of the traffic); PFDEM_LBM_STREAMING_STORES=0/1 overrides.
 // Stored populations are post-streaming (pre-collision), so moments and IBM interpolation read them directly. They are stored as
 // deviations f̄_α = f_α − w_α from the fluid at rest with ρ = 1 (Skordos 1993; Palabos does the
@@ -22,6 +24,7 @@
 #include <array>
 #include <cstddef>
 #include <memory>
+#include <new>
 #include <vector>
 
 #include "pfdem/core/vec.hpp"
@@ -32,6 +35,22 @@
 #include "pfdem/core/parallel.hpp"
 
 namespace pfdem::lbm {
+
+// Storage on 64-byte boundaries (a cache line, an AVX-512 vector): with rows of a multiple of 8
+// nodes every row of every direction starts a line, so the step's non-temporal stores write whole
+// lines (std::vector's memory from malloc starts 16 bytes into one; measured up to 1.6x slower).
+template <class T>
+struct CacheLineAllocator {
+  using value_type = T;
+  static constexpr std::align_val_t alignment{64};
+  CacheLineAllocator() = default;
+  template <class U>
+  CacheLineAllocator(const CacheLineAllocator<U>&) {}
+  T* allocate(std::size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), alignment)); }
+  void deallocate(T* p, std::size_t) { ::operator delete(p, alignment); }
+  friend bool operator==(const CacheLineAllocator&, const CacheLineAllocator&) { return true; }
+};
+using Populations = std::vector<double, CacheLineAllocator<double>>;
 
 template <class L>
 class Fluid {
@@ -56,7 +75,7 @@ class Fluid {
   void set_equilibrium(std::size_t cell, double rho, const Vec<dim>& u_lu);
   double population(int i, std::size_t cell) const { return L::w[i] + f_[i * cells_ + cell]; }
   // The stored deviations f̄[α·cells + cell]: for checkpoints (restore with set_populations).
-  const std::vector<double>& populations() const { return f_; }
+  const Populations& populations() const { return f_; }
   void set_populations(const std::vector<double>& f);
 
   // --- forcing (F in Eq. 4.9, force per node in lattice units) -------------------------------
@@ -97,10 +116,9 @@ class Fluid {
   enum class Forcing { none, uniform, field };
   template <Forcing mode>
   void sweep();
-  template <Forcing mode>
-  void collide(std::array<double, q>& f, double& rho, std::size_t cell) const;
-  void push_at_faces(const std::array<double, q>& f, double rho, std::size_t cell,
-                     const std::array<int, dim>& x);
+  // Copies each direction of one collided row (post[i·(n0 + 2) + 1 + x], densities rho[x]) to
+  // its shifted row in B, or reflects/drops it where the links cross a face.
+  void stream_row(std::size_t row, double* post, const double* rho, bool non_temporal);
   void fill_open_faces();
 
   Grid<dim> grid_;
@@ -108,7 +126,7 @@ class Fluid {
   Bgk bgk_;
   GuoForcing guo_;
   std::size_t cells_;
-  std::vector<double> f_, f_next_;   // lattices A and B, f̄[α·cells + cell] = f − w
+  Populations f_, f_next_;           // lattices A and B, f̄[α·cells + cell] = f − w
   std::array<double, dim> body_force_{};
   std::vector<double> force_field_;  // F[d·cells + cell]; empty until first used
   std::unique_ptr<ThreadPool> pool_;
