@@ -9,14 +9,23 @@
 
 namespace pfdem::lbm {
 
+// e_i·v over the non-zero components of e_i only: the compiler may not drop a term 0·v (it is
+// −0 or NaN for some v), and these are a third of the products in D3Q15/D3Q19's collision. Where
+// i is a constant (the unrolled loops of the step) the test costs nothing.
+template <class L>
+inline double dot_e(int i, const std::array<double, L::dim>& v) {
+  double s = 0.0;
+  for (int d = 0; d < L::dim; ++d)
+    if (L::c[i][d] != 0) s += L::c[i][d] * v[d];
+  return s;
+}
+
 // Eq. 4.3 / 5.3 for direction i.
 template <class L>
 inline double equilibrium(int i, double rho, const std::array<double, L::dim>& u) {
-  double cu = 0.0, uu = 0.0;
-  for (int d = 0; d < L::dim; ++d) {
-    cu += L::c[i][d] * u[d];
-    uu += u[d] * u[d];
-  }
+  const double cu = dot_e<L>(i, u);
+  double uu = 0.0;
+  for (int d = 0; d < L::dim; ++d) uu += u[d] * u[d];
   return L::w[i] * rho * (1.0 + 3.0 * cu + 4.5 * cu * cu - 1.5 * uu);
 }
 
@@ -24,11 +33,9 @@ inline double equilibrium(int i, double rho, const std::array<double, L::dim>& u
 // δρ = ρ − 1 so that no term of order 1 is rounded.
 template <class L>
 inline double equilibrium_deviation(int i, double drho, const std::array<double, L::dim>& u) {
-  double cu = 0.0, uu = 0.0;
-  for (int d = 0; d < L::dim; ++d) {
-    cu += L::c[i][d] * u[d];
-    uu += u[d] * u[d];
-  }
+  const double cu = dot_e<L>(i, u);
+  double uu = 0.0;
+  for (int d = 0; d < L::dim; ++d) uu += u[d] * u[d];
   return L::w[i] * (drho + (1.0 + drho) * (3.0 * cu + 4.5 * cu * cu - 1.5 * uu));
 }
 

@@ -8,6 +8,8 @@
 
 #include <array>
 
+#include "pfdem/lbm/bgk.hpp"
+
 namespace pfdem::lbm {
 
 struct GuoForcing {
@@ -31,11 +33,7 @@ struct GuoForcing {
     for (int d = 0; d < L::dim; ++d) uf += u[d] * force[d];
 #pragma GCC unroll 32
     for (int i = 0; i < L::q; ++i) {
-      double cu = 0.0, cf = 0.0;
-      for (int d = 0; d < L::dim; ++d) {
-        cu += L::c[i][d] * u[d];
-        cf += L::c[i][d] * force[d];
-      }
+      const double cu = dot_e<L>(i, u), cf = dot_e<L>(i, force);
       f[i] += prefactor * L::w[i] * (3.0 * (cf - uf) + 9.0 * cu * cf);
     }
   }

@@ -19,7 +19,8 @@ inline std::array<double, L::dim> momentum(const std::array<double, L::q>& f) {
   std::array<double, L::dim> j{};
 #pragma GCC unroll 32
   for (int i = 0; i < L::q; ++i)
-    for (int d = 0; d < L::dim; ++d) j[d] += L::c[i][d] * f[i];
+    for (int d = 0; d < L::dim; ++d)
+      if (L::c[i][d] != 0) j[d] += L::c[i][d] * f[i];  // no 0·f terms (bgk.hpp, dot_e)
   return j;
 }
 
