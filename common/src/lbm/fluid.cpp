@@ -226,11 +226,6 @@ void Fluid<L>::sweep() {
   const Collision<L, mode != Forcing::none, mode == Forcing::field> collision{
       bgk_, guo_, body_force_, force_field_.data(), cells_};
   const int n0 = grid_.n[0];
-  std::array<std::ptrdiff_t, q> offset;  // streaming shift of direction i inside the box
-  for (int i = 0; i < q; ++i) {
-    offset[i] = 0;
-    for (int a = 0; a < dim; ++a) offset[i] += L::c[i][a] * grid_.stride(a);
-  }
   // Non-temporal stores only for lattices well beyond the caches; a small lattice that stays in
   // cache between steps is faster with ordinary stores.
   // PFDEM_LBM_STREAMING_STORES=0 or 1 overrides the choice (benchmarks/lbm_bench.cpp compares).
@@ -278,11 +273,6 @@ void Fluid<L>::stream_row(std::size_t row, double* post, const double* rho, bool
   auto reflected = [](int i, double f, double density, double cu) {
     return f - 2.0 * L::w[i] * density * cu / L::cs2;
   };
-  auto along = [](int i, const std::array<double, dim>& u) {
-    double cu = 0.0;
-    for (int a = 0; a < dim; ++a) cu += L::c[i][a] * u[a];
-    return cu;
-  };
   const std::array<int, dim> x = grid_.coordinates(base);
   for (int i = 0; i < q; ++i) {
     double* p = post + i * run;  // p[1 + x]: f*_i of node x
@@ -304,7 +294,7 @@ void Fluid<L>::stream_row(std::size_t row, double* post, const double* rho, bool
       }
     }
     if (wall) {  // the whole row reflects into itself
-      const double cu = along(i, wall->wall_velocity_lu);
+      const double cu = dot_e<L>(i, wall->wall_velocity_lu);
       for (int k = 0; k < n0; ++k) p[1 + k] = reflected(i, p[1 + k], rho[k], cu);
       stream_copy(dst + L::opposite[i] * cells_ + base, p + 1, n0, non_temporal);
       continue;
@@ -317,7 +307,7 @@ void Fluid<L>::stream_row(std::size_t row, double* post, const double* rho, bool
       const Face<dim>& face = boundaries_.face(0, cx > 0 ? 1 : 0);
       if (face.type == BoundaryType::wall)
         dst[L::opposite[i] * cells_ + base + end] =
-            reflected(i, p[1 + end], rho[end], along(i, face.wall_velocity_lu));
+            reflected(i, p[1 + end], rho[end], dot_e<L>(i, face.wall_velocity_lu));
       wrap = face.type == BoundaryType::periodic && !open;
       if (wrap) p[1 + end - cx * n0] = p[1 + end];  // the spare slot read by x' = end + e_ix ∓ n0
     }

@@ -38,7 +38,7 @@ namespace pfdem::lbm {
 
 // Storage on 64-byte boundaries (a cache line, an AVX-512 vector): with rows of a multiple of 8
 // nodes every row of every direction starts a line, so the step's non-temporal stores write whole
-// lines (std::vector's memory from malloc starts 16 bytes into one; measured up to 1.6x slower).
+// lines (std::vector's memory from malloc starts 16 bytes into one: D3Q15 1.2-1.5x slower).
 template <class T>
 struct CacheLineAllocator {
   using value_type = T;
