@@ -40,7 +40,7 @@ enum class DemTimeStep {
   density    // the thesis's density enlargement (§4.2): contacts see λ× the inertia, Δt_R ∝ √λ
 };
 
-// The PIBM point's spreading stencil beside a wall (common/ibm/immersed_boundary.hpp).
+// The PIBM point's spreading stencil beside a wall (ibm::spreading_stencils, common/ibm).
 using ibm::WallSpreading;
 
 struct PibmCase {
