@@ -195,9 +195,7 @@ auto Fluid<L>::total_momentum() const -> Vec<dim> {
 
 template <class L>
 double Fluid<L>::max_speed() const {
-  double max = 0.0;
-  for (std::size_t c = 0; c < cells_; ++c) max = std::max(max, velocity(c).norm());
-  return max;
+  return velocity(fastest_cell()).norm();
 }
 
 template <class L>
