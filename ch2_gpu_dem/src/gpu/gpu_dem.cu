@@ -5,23 +5,29 @@
 //
 // Choices, and why:
 //  - Full neighbour lists (each pair in both partners' lists). A step is DemSystem's two phases as
-//    two kernels: pair_forces (one thread per list entry; each pair evaluated once, at the entry
-//    of its lower id, with that entry's history; the force stored there) and
-//    gather_and_integrate (one thread per particle: wall contacts, its pair forces summed in
-//    list order, read at its own entry or at the partner's (mirror), then Eq. 2.11–2.12).
-//    A thread per pair, not per particle, because a particle's contacts in one thread are a
+//    two kernels: contact_forces (one thread per contact: each pair once, at the entry of its
+//    lower id, with that entry's history, and each wall slot of each particle, with its history;
+//    forces stored per entry and per slot) and gather_and_integrate (one thread per particle: it
+//    sums its wall forces in slot order, then its pair forces in list order, read at its own
+//    entry or at the partner's (mirror), then Eq. 2.11–2.12).
+//    A thread per contact, not per particle, because a particle's contacts in one thread are a
 //    long serial chain of dependent divisions and square roots, and at 6000–20000 particles
-//    there are too few threads to hide it (measured: ~29 µs a step at 6000 discs, any N).
+//    there are too few threads to hide it (measured: ~29 µs a step at 6000 discs, any N, with
+//    everything per particle; ~16 µs with the pairs per entry but the walls still per particle).
+//  - contact_forces runs over compact work lists made at each rebuild: the entries a particle
+//    owns (partner with a larger id: the head of its list) and its occupied wall slots, found by
+//    per-particle counts and exclusive scans. No thread idles on a pair's second entry or on an
+//    empty slot, and the host knows both list lengths from the scans' totals.
 //  - Each list is ordered by partner id: first the partners with a larger id, then the smaller
 //    ones, both ascending, which is the order in which DemSystem sums a particle's pair forces.
 //    The sum is then independent of when the list was rebuilt and of the cell order, so runs are
 //    deterministic and a restart continues bit for bit (per GPU).
 //  - Particles are reordered by cell at every rebuild (CUB radix sort): the partners of the
 //    particles of a warp are near each other in memory, so their loads hit L1/L2.
-//  - State double-buffered (step n read from one buffer, n+1 written to the other): the force
-//    evaluation and the integration fuse into one kernel. The kernels read their arrays through
-//    a DeviceView kept in device memory, so the CUDA graphs (2^k steps each, captured once)
-//    stay valid across rebuilds.
+//  - State double-buffered (step n read from one buffer, n+1 written to the other; a graph's
+//    steps alternate them). The kernels read their arrays and list lengths through a DeviceView
+//    kept in device memory, so the CUDA graphs (2^k steps each, captured once) stay valid
+//    across rebuilds.
 //  - The rebuild test needs the largest displacement; reading it back every step would stall.
 //    It is read back after each batch of steps, the batch length chosen so that no particle can
 //    move from the last measured displacement past TOL at twice the largest speed measured
@@ -120,7 +126,7 @@ enum Flag : int { non_finite = 1, out_of_domain = 2, wall_slots_full = 4, asymme
 template <int Dim>
 struct DeviceView {
   uint32_t n = 0, materials = 0, walls = 0;
-  uint32_t entries = 0;  // length of all lists together
+  uint32_t owned_pairs = 0, listed_walls = 0;  // lengths of the work lists pair_entry, wall_entry
   uint32_t* id = nullptr;
   Vec<Dim>* x[2] = {};
   Vec<Dim>* v[2] = {};
@@ -141,8 +147,18 @@ struct DeviceView {
   Vec<Dim>* pair_force = nullptr;
   Angular<Dim>* pair_arm = nullptr;
   uint8_t* touching = nullptr;
-  int32_t* wall_slot = nullptr;  // [n × kMaxWallSlots], −1: empty
+  // Per particle (n + 1, exclusive scan): where its owned pairs start in pair_entry; the first
+  // pair_start[s + 1] − pair_start[s] entries of its list are the pairs it owns.
+  uint32_t* pair_start = nullptr;
+  uint32_t* pair_entry = nullptr;  // [owned_pairs]: list entry of each pair, at its lower id
+  uint32_t* wall_entry = nullptr;  // [listed_walls]: s × kMaxWallSlots + slot, occupied slots
+  // Per wall slot [n × kMaxWallSlots], −1: empty; its history, and in each step the wall's force
+  // on the particle, its lever term and whether it touches.
+  int32_t* wall_slot = nullptr;
   ContactHistory<Dim>* wall_history = nullptr;
+  Vec<Dim>* wall_force = nullptr;
+  Angular<Dim>* wall_arm = nullptr;
+  uint8_t* wall_touching = nullptr;
   uint32_t* contacts = nullptr;  // per particle: pair contacts it is first in | wall contacts << 16
   const PairMaterial* pair_material = nullptr;
   const WallGeometry<Dim>* wall = nullptr;
@@ -259,17 +275,24 @@ __global__ void cell_ranges(const uint32_t* key, uint32_t* cell_start, uint32_t*
   if (s == n - 1 || key[s + 1] != key[s]) cell_end[key[s]] = s + 1;
 }
 
-// Counts the neighbours of each particle and rebuilds its wall slots (walls present with
-// gap < 2 TOL, ascending wall index as DemSystem, histories carried over by wall index).
+// Counts the neighbours of each particle (all, and those with a larger id: the pairs it owns)
+// and rebuilds its wall slots (walls present with gap < 2 TOL, ascending wall index as
+// DemSystem, histories carried over by wall index), counting them too.
 template <int Dim>
 __global__ void count_neighbours(const DeviceView<Dim>* view, int c, uint32_t* count,
+                                 uint32_t* owned_count, uint32_t* wall_count,
                                  const int32_t* old_slots, const ContactHistory<Dim>* old_histories) {
   const DeviceView<Dim>& V = *view;
   const uint32_t s = blockIdx.x * blockDim.x + threadIdx.x;
   if (s >= V.n) return;
-  uint32_t k = 0;
-  for_each_candidate<Dim>(V, s, c, [&](uint32_t) { ++k; });
+  const uint32_t p = V.id[s];
+  uint32_t k = 0, owned = 0;
+  for_each_candidate<Dim>(V, s, c, [&](uint32_t t) {
+    ++k;
+    owned += V.id[t] > p;
+  });
   count[s] = k;
+  owned_count[s] = owned;
 
   int32_t* slot = V.wall_slot + size_t(s) * kMaxWallSlots;
   ContactHistory<Dim>* history = V.wall_history + size_t(s) * kMaxWallSlots;
@@ -292,14 +315,18 @@ __global__ void count_neighbours(const DeviceView<Dim>* view, int c, uint32_t* c
     slot[used++] = int32_t(w);
   }
   for (int j = used; j < kMaxWallSlots; ++j) slot[j] = -1;
+  wall_count[s] = uint32_t(used);
 }
 
-// Fills each list, orders it by partner id and carries the histories over from the old list of
-// the same particle (found through old_position[id], its partners' ids through old_id).
+// Fills each list, orders it by partner id, carries the histories over from the old list of
+// the same particle (found through old_position[id], its partners' ids through old_id) and
+// writes the particle's items of the work lists of contact_forces: its owned entries (the head
+// of the ordered list) and its occupied wall slots (wall_start: scan of the slot counts).
 template <int Dim>
 __global__ void fill_neighbours(const DeviceView<Dim>* view, int c, const uint32_t* old_position,
                                 const uint32_t* old_start, const uint32_t* old_partner,
-                                const uint32_t* old_id, const ContactHistory<Dim>* old_history) {
+                                const uint32_t* old_id, const ContactHistory<Dim>* old_history,
+                                const uint32_t* wall_start) {
   const DeviceView<Dim>& V = *view;
   const uint32_t s = blockIdx.x * blockDim.x + threadIdx.x;
   if (s >= V.n) return;
@@ -325,6 +352,10 @@ __global__ void fill_neighbours(const DeviceView<Dim>* view, int c, const uint32
     const bool kept = a < a_end && list_key(p, old_id[old_partner[a]], V.n) == key;
     V.history[e] = kept ? old_history[a] : ContactHistory<Dim>{};
   }
+  const uint32_t pairs = V.pair_start[s], owned = V.pair_start[s + 1] - pairs;
+  for (uint32_t k = 0; k < owned; ++k) V.pair_entry[pairs + k] = begin + k;
+  const uint32_t slots = wall_start[s], used = wall_start[s + 1] - slots;
+  for (uint32_t j = 0; j < used; ++j) V.wall_entry[slots + j] = s * kMaxWallSlots + j;
 }
 
 // mirror[e]: where the pair of entry e sits in the partner's list (lists are short: a scan).
@@ -355,25 +386,29 @@ __global__ void set_reference(const DeviceView<Dim>* view, int c) {
 // ---- the step ---------------------------------------------------------------------------
 
 // A step is two kernels, the two phases of DemSystem::step_with:
-//  pair_forces, one thread per list entry: the pair's contact force, evaluated once, at the
-//    entry of its lower id (as DemSystem evaluates pair i < j), with that entry's history;
-//  gather_and_integrate, one thread per particle: its wall contacts, the sum of its pair forces
-//    in its list's order (DemSystem's order), then Eq. 2.11–2.12.
+//  contact_forces, one thread per contact, over the work lists: first the owned pairs, each
+//    evaluated once, at the entry of its lower id (as DemSystem evaluates pair i < j), with that
+//    entry's history, then the occupied wall slots, each with its history; results stored per
+//    entry and per slot;
+//  gather_and_integrate, one thread per particle: the sum of its wall forces in slot order and
+//    of its pair forces in its list's order (DemSystem's orders), then Eq. 2.11–2.12.
 // Both read the state of step n from buffer c; the second writes step n + 1 to buffer 1 − c.
-//    (pair_forces strides over the entries: its grid is fixed when the graphs are captured, and
-//    the list length changes at each rebuild.)
+//    (contact_forces strides over its items: its grid is fixed when the graphs are captured,
+//    and the lists' lengths change at each rebuild.)
 template <int Dim, class Model>
-__global__ void __launch_bounds__(kBlock) pair_forces(const DeviceView<Dim>* view, Model law, int c) {
+__global__ void __launch_bounds__(kBlock) contact_forces(const DeviceView<Dim>* view, Model law, int c) {
   const DeviceView<Dim>& V = *view;
+  const uint32_t pairs = V.owned_pairs, items = pairs + V.listed_walls;
   double worst = 0;
-  for (uint32_t e = blockIdx.x * blockDim.x + threadIdx.x; e < V.entries; e += gridDim.x * blockDim.x) {
-    const uint32_t s = V.owner[e], o = V.partner[e];
-    if (V.id[s] < V.id[o]) {
+  dem::ContactResult<Dim> r;
+  for (uint32_t i = blockIdx.x * blockDim.x + threadIdx.x; i < items; i += gridDim.x * blockDim.x) {
+    if (i < pairs) {
+      const uint32_t e = V.pair_entry[i];
+      const uint32_t s = V.owner[e], o = V.partner[e];
       const double rs = V.radius[s], ro = V.radius[o];
       const dem::BodyState<Dim> b1{V.x[c][s], V.v[c][s], V.w[c][s], rs, V.mass[s]};
       const dem::BodyState<Dim> b2{V.x[c][o], V.v[c][o], V.w[c][o], ro, V.mass[o]};
       const uint32_t pair = uint32_t(V.material[s]) * V.materials + uint32_t(V.material[o]);
-      dem::ContactResult<Dim> r;
       const bool touch = dem::particle_contact(law, V.pair_material[pair], b1, b2,
                                                V.integrator.dt, V.history[e], r);
       V.touching[e] = touch;
@@ -381,6 +416,21 @@ __global__ void __launch_bounds__(kBlock) pair_forces(const DeviceView<Dim>* vie
         V.pair_force[e] = r.force_on_1;
         V.pair_arm[e] = r.arm;
         worst = fmax(worst, r.overlap / fmin(rs, ro));
+      }
+    } else {
+      const uint32_t k = V.wall_entry[i - pairs];
+      const uint32_t s = k / kMaxWallSlots;
+      const WallGeometry<Dim>& wall = V.wall[V.wall_slot[k]];
+      const double rs = V.radius[s];
+      const dem::BodyState<Dim> self{V.x[c][s], V.v[c][s], V.w[c][s], rs, V.mass[s]};
+      const uint32_t pair = uint32_t(V.material[s]) * V.materials + uint32_t(wall.material);
+      const bool touch = dem::wall_contact(law, V.pair_material[pair], wall, V.time[c], self,
+                                           V.integrator.dt, V.wall_history[k], r);
+      V.wall_touching[k] = touch;
+      if (touch) {
+        V.wall_force[k] = r.force_on_1;
+        V.wall_arm[k] = r.arm;
+        worst = fmax(worst, r.overlap / rs);
       }
     }
   }
@@ -390,66 +440,52 @@ __global__ void __launch_bounds__(kBlock) pair_forces(const DeviceView<Dim>* vie
   if ((threadIdx.x & 31) == 0 && worst > 0) atomic_max_bits(&V.monitor->max_overlap_ratio, worst);
 }
 
-template <int Dim, class Model>
-__global__ void __launch_bounds__(kBlock) gather_and_integrate(const DeviceView<Dim>* view, Model law,
-                                                               int c) {
+// Sums only: the same expressions in the same order as DemSystem (walls in slot order into
+// fw, tw; then external force and gravity; then the pairs in list order), so the floating-point
+// results are the CPU's.
+template <int Dim>
+__global__ void __launch_bounds__(kBlock) gather_and_integrate(const DeviceView<Dim>* view, int c) {
   const DeviceView<Dim>& V = *view;
   const uint32_t s = blockIdx.x * blockDim.x + threadIdx.x;
-  double worst = 0;
-  if (s < V.n) {
-    const double t = V.time[c];
-    const double rs = V.radius[s];
-    const uint32_t ms = uint32_t(V.material[s]);
-    const dem::BodyState<Dim> self{V.x[c][s], V.v[c][s], V.w[c][s], rs, V.mass[s]};
-    dem::ContactResult<Dim> r;
+  if (s >= V.n) return;
+  const double rs = V.radius[s], mass = V.mass[s];
 
-    Vec<Dim> fw = Vec<Dim>::Zero();
-    Angular<Dim> tw = zero_angular<Dim>();
-    uint32_t wall_contacts = 0;
-    for (int j = 0; j < kMaxWallSlots; ++j) {
-      const int32_t w = V.wall_slot[size_t(s) * kMaxWallSlots + j];
-      if (w < 0) break;
-      const WallGeometry<Dim>& wall = V.wall[w];
-      ContactHistory<Dim>& h = V.wall_history[size_t(s) * kMaxWallSlots + j];
-      if (!dem::wall_contact(law, V.pair_material[ms * V.materials + uint32_t(wall.material)], wall,
-                             t, self, V.integrator.dt, h, r))
-        continue;
-      worst = fmax(worst, r.overlap / rs);
-      fw += r.force_on_1;
-      tw += rs * r.arm;
-      ++wall_contacts;
-    }
-
-    Vec<Dim> f = fw + V.external_force[s] + self.mass * V.gravity;
-    Angular<Dim> arm = zero_angular<Dim>();
-    const uint32_t p = V.id[s];
-    uint32_t pair_contacts = 0;
-    for (uint32_t e = V.start[s]; e < V.start[s + 1]; ++e) {
-      const bool first = p < V.id[V.partner[e]];
-      const uint32_t k = first ? e : V.mirror[e];  // where the pair's force was stored
-      if (!V.touching[k]) continue;
-      if (first) {
-        f += V.pair_force[k];
-        ++pair_contacts;
-      } else {
-        f -= V.pair_force[k];
-      }
-      arm += V.pair_arm[k];
-    }
-    const Angular<Dim> torque = tw + rs * arm;
-    Vec<Dim> x = self.x, v = self.v;
-    Angular<Dim> w = self.w;
-    V.integrator.update<Dim>(self.mass, V.inertia[s], f, torque, x, v, w);
-    V.force[s] = f;
-    V.x[1 - c][s] = x;
-    V.v[1 - c][s] = v;
-    V.w[1 - c][s] = w;
-    V.contacts[s] = pair_contacts | (wall_contacts << 16);
-    if (s == 0) V.time[1 - c] = t + V.integrator.dt;
+  Vec<Dim> fw = Vec<Dim>::Zero();
+  Angular<Dim> tw = zero_angular<Dim>();
+  uint32_t wall_contacts = 0;
+  for (uint32_t k = s * kMaxWallSlots; k < (s + 1) * kMaxWallSlots && V.wall_slot[k] >= 0; ++k) {
+    if (!V.wall_touching[k]) continue;
+    fw += V.wall_force[k];
+    tw += rs * V.wall_arm[k];
+    ++wall_contacts;
   }
-  for (int offset = 16; offset > 0; offset /= 2)
-    worst = fmax(worst, __shfl_down_sync(0xffffffffu, worst, offset));
-  if ((threadIdx.x & 31) == 0 && worst > 0) atomic_max_bits(&V.monitor->max_overlap_ratio, worst);
+
+  Vec<Dim> f = fw + V.external_force[s] + mass * V.gravity;
+  Angular<Dim> arm = zero_angular<Dim>();
+  uint32_t pair_contacts = 0;
+  const uint32_t begin = V.start[s], owned_end = begin + (V.pair_start[s + 1] - V.pair_start[s]);
+  for (uint32_t e = begin; e < V.start[s + 1]; ++e) {
+    const bool first = e < owned_end;           // the pair's lower id is s
+    const uint32_t k = first ? e : V.mirror[e];  // where the pair's force was stored
+    if (!V.touching[k]) continue;
+    if (first) {
+      f += V.pair_force[k];
+      ++pair_contacts;
+    } else {
+      f -= V.pair_force[k];
+    }
+    arm += V.pair_arm[k];
+  }
+  const Angular<Dim> torque = tw + rs * arm;
+  Vec<Dim> x = V.x[c][s], v = V.v[c][s];
+  Angular<Dim> w = V.w[c][s];
+  V.integrator.update<Dim>(mass, V.inertia[s], f, torque, x, v, w);
+  V.force[s] = f;
+  V.x[1 - c][s] = x;
+  V.v[1 - c][s] = v;
+  V.w[1 - c][s] = w;
+  V.contacts[s] = pair_contacts | (wall_contacts << 16);
+  if (s == 0) V.time[1 - c] = V.time[c] + V.integrator.dt;
 }
 
 // Largest displacement since the rebuild and largest speed (CUB block reduction, one atomic per
@@ -613,9 +649,11 @@ struct GpuDem<Dim>::Impl {
   Buffer<uint32_t> start, partner, start_prev, partner_prev, count, contacts;
   Buffer<ContactHistory<Dim>> history, history_prev, wall_history, scratch_wall_history;
   Buffer<uint32_t> owner, mirror;
-  Buffer<VecD> pair_force;
-  Buffer<AngD> pair_arm;
-  Buffer<uint8_t> touching;
+  Buffer<VecD> pair_force, wall_force;
+  Buffer<AngD> pair_arm, wall_arm;
+  Buffer<uint8_t> touching, wall_touching;
+  // The work lists of contact_forces and the counts and scans that place them.
+  Buffer<uint32_t> owned_count, pair_start, pair_entry, wall_count, wall_start, wall_entry;
   Buffer<PairMaterial> pair_material;
   Buffer<WallGeometry<Dim>> wall;
   Buffer<double> time_buffer;
@@ -624,6 +662,11 @@ struct GpuDem<Dim>::Impl {
   Buffer<unsigned char> cub_temp;
   Buffer<Monitor> monitor;
   Monitor* monitor_host = nullptr;  // pinned
+  // Totals of the three scans of a rebuild (the last elements of start, pair_start, wall_start).
+  struct ListTotals {
+    uint32_t entries, owned_pairs, listed_walls;
+  };
+  ListTotals* totals_host = nullptr;  // pinned
   Buffer<Sums> partial, total;
   uint32_t cell_count = 0;
   int key_bits = 1;
@@ -635,6 +678,7 @@ struct GpuDem<Dim>::Impl {
     require_gpu();
     PFDEM_CUDA(cudaStreamCreateWithFlags(&stream, cudaStreamNonBlocking));
     PFDEM_CUDA(cudaMallocHost(&monitor_host, sizeof(Monitor)));
+    PFDEM_CUDA(cudaMallocHost(&totals_host, sizeof(ListTotals)));
     const auto& P = s.particles;
     n = uint32_t(P.size());
     if (n == 0) throw RuntimeFailure("GpuDem: the system has no particles");
@@ -678,6 +722,15 @@ struct GpuDem<Dim>::Impl {
     scratch_ang.reserve(n);
     scratch_int.reserve(n);
     count.reserve(n + 1);
+    owned_count.reserve(n + 1);
+    wall_count.reserve(n + 1);
+    pair_start.reserve(n + 1);
+    wall_start.reserve(n + 1);
+    const size_t slots = size_t(n) * kMaxWallSlots;
+    wall_entry.reserve(slots);
+    wall_force.reserve(slots);
+    wall_arm.reserve(slots);
+    wall_touching.reserve(slots);
     position_prev.reserve(n);
     keys.reserve(n);
     keys_sorted.reserve(n);
@@ -697,8 +750,9 @@ struct GpuDem<Dim>::Impl {
     view.integrator = dem::CentralDifference::with_damping(settings.time_step_s, settings.damping_rate_1_s);
     d_view.reserve(1);
     rebuild();
-    // One pair thread per entry of the first lists and 25 % more (the grid stride covers growth).
-    pair_grid = blocks(listed_entries + listed_entries / 4 + 1);
+    // A thread per contact of the first lists and as many again: room for the bed to compact
+    // (die filling) before the grid stride needs a second pass.
+    contact_grid = blocks(2 * (view.owned_pairs + view.listed_walls) + 1);
     // Capture every graph now, so that timed runs (Tables 2.3–2.6) do not include the capture.
     for (int k = 0; k <= kMaxGraphLog; ++k)
       for (int parity = 0; parity < 2; ++parity) graph(k, parity);
@@ -706,6 +760,7 @@ struct GpuDem<Dim>::Impl {
 
   ~Impl() {
     for (auto& [key, exec] : graphs) cudaGraphExecDestroy(exec);
+    cudaFreeHost(totals_host);
     cudaFreeHost(monitor_host);
     cudaStreamDestroy(stream);
   }
@@ -801,8 +856,14 @@ struct GpuDem<Dim>::Impl {
     view.pair_force = pair_force.get();
     view.pair_arm = pair_arm.get();
     view.touching = touching.get();
+    view.pair_start = pair_start.get();
+    view.pair_entry = pair_entry.get();
+    view.wall_entry = wall_entry.get();
     view.wall_slot = wall_slot.get();
     view.wall_history = wall_history.get();
+    view.wall_force = wall_force.get();
+    view.wall_arm = wall_arm.get();
+    view.wall_touching = wall_touching.get();
     view.contacts = contacts.get();
     view.pair_material = pair_material.get();
     view.wall = wall.get();
@@ -879,15 +940,25 @@ struct GpuDem<Dim>::Impl {
     PFDEM_CUDA(cudaMemsetAsync(cell_start.get(), 0xff, cell_count * sizeof(uint32_t), stream));
     cell_ranges<<<blocks(n), kBlock, 0, stream>>>(keys_sorted.get(), cell_start.get(), cell_end.get(), n);
     refresh_view();
-    count_neighbours<Dim><<<blocks(n), kBlock, 0, stream>>>(d_view.get(), cur, count.get(),
-                                                           scratch_slot.get(), scratch_wall_history.get());
-    PFDEM_CUDA(cudaMemsetAsync(count.get() + n, 0, sizeof(uint32_t), stream));
-    bytes = cub_temp.bytes();
-    PFDEM_CUDA(cub::DeviceScan::ExclusiveSum(cub_temp.get(), bytes, count.get(), start.get(), int(n + 1), stream));
-    uint32_t entries = 0;
-    PFDEM_CUDA(cudaMemcpyAsync(&entries, start.get() + n, sizeof entries, cudaMemcpyDeviceToHost, stream));
+    count_neighbours<Dim><<<blocks(n), kBlock, 0, stream>>>(
+        d_view.get(), cur, count.get(), owned_count.get(), wall_count.get(), scratch_slot.get(),
+        scratch_wall_history.get());
+    // Exclusive scans of the three counts (a zero appended: the last element is the total),
+    // the totals copied back for the one synchronization of the rebuild.
+    auto scan = [&](Buffer<uint32_t>& counts, Buffer<uint32_t>& starts, uint32_t* total) {
+      PFDEM_CUDA(cudaMemsetAsync(counts.get() + n, 0, sizeof(uint32_t), stream));
+      size_t scan_bytes = cub_temp.bytes();
+      PFDEM_CUDA(cub::DeviceScan::ExclusiveSum(cub_temp.get(), scan_bytes, counts.get(), starts.get(),
+                                               int(n + 1), stream));
+      PFDEM_CUDA(cudaMemcpyAsync(total, starts.get() + n, sizeof *total, cudaMemcpyDeviceToHost, stream));
+    };
+    scan(count, start, &totals_host->entries);
+    scan(owned_count, pair_start, &totals_host->owned_pairs);
+    scan(wall_count, wall_start, &totals_host->listed_walls);
     const Monitor m = read_monitor();  // synchronizes
     fail_on_flags(m);
+    const ListTotals totals = *totals_host;
+    const uint32_t entries = totals.entries;
     partner.reserve(entries);
     history.reserve(entries);
     owner.reserve(entries);
@@ -895,24 +966,24 @@ struct GpuDem<Dim>::Impl {
     pair_force.reserve(entries);
     pair_arm.reserve(entries);
     touching.reserve(entries);
+    pair_entry.reserve(totals.owned_pairs);
     refresh_view();
     fill_neighbours<Dim><<<blocks(n), kBlock, 0, stream>>>(
         d_view.get(), cur, position_prev.get(), start_prev.get(), partner_prev.get(), id_prev.get(),
-        history_prev.get());
+        history_prev.get(), wall_start.get());
     if (entries > 0) link_mirrors<Dim><<<blocks(entries), kBlock, 0, stream>>>(d_view.get(), entries);
     set_reference<Dim><<<blocks(n), kBlock, 0, stream>>>(d_view.get(), cur);
     PFDEM_CUDA(cudaMemsetAsync(&monitor.get()->max_displacement2, 0, sizeof(unsigned long long), stream));
     PFDEM_CUDA(cudaGetLastError());
     wall_reference.resize(walls.size());
     for (size_t k = 0; k < walls.size(); ++k) wall_reference[k] = walls[k].displacement(time);
-    listed_entries = entries;
-    view.entries = entries;
+    view.owned_pairs = totals.owned_pairs;
+    view.listed_walls = totals.listed_walls;
     refresh_view();
     ++rebuilds;
     rebuild_due = false;
   }
-  uint32_t listed_entries = 0;
-  uint32_t pair_grid = 1;  // blocks of pair_forces in the graphs
+  uint32_t contact_grid = 1;  // blocks of contact_forces in the graphs
 
   bool wall_moved(double t) const {
     const double xres2 = settings.rebuild_distance_m * settings.rebuild_distance_m;
@@ -930,8 +1001,8 @@ struct GpuDem<Dim>::Impl {
         [&](const auto& law) {
           int c = parity;
           for (long long k = 0; k < (1ll << log_steps); ++k, c = 1 - c) {
-            pair_forces<Dim><<<pair_grid, kBlock, 0, stream>>>(d_view.get(), law, c);
-            gather_and_integrate<Dim><<<blocks(n), kBlock, 0, stream>>>(d_view.get(), law, c);
+            contact_forces<Dim><<<contact_grid, kBlock, 0, stream>>>(d_view.get(), law, c);
+            gather_and_integrate<Dim><<<blocks(n), kBlock, 0, stream>>>(d_view.get(), c);
           }
         },
         model);
@@ -1118,7 +1189,7 @@ dem::DemCounters GpuDem<Dim>::counters() {
   dem::DemCounters c;
   const Sums sums = diagnostic_sums(I);
   c.rebuilds = I.rebuilds;
-  c.listed_pairs = I.listed_entries / 2;
+  c.listed_pairs = I.view.owned_pairs;
   c.contacts = size_t(sums.contacts[0]);
   c.wall_contacts = size_t(sums.contacts[1]);
   c.max_overlap_ratio = I.max_overlap_seen;
@@ -1185,8 +1256,10 @@ size_t GpuDem<Dim>::device_bytes() const {
                    I.start.bytes(), I.partner.bytes(), I.start_prev.bytes(), I.partner_prev.bytes(),
                    I.count.bytes(), I.contacts.bytes(), I.history.bytes(), I.history_prev.bytes(),
                    I.owner.bytes(), I.mirror.bytes(), I.pair_force.bytes(), I.pair_arm.bytes(),
-                   I.touching.bytes(),
-                   I.wall_history.bytes(), I.scratch_wall_history.bytes(), I.keys.bytes(),
+                   I.touching.bytes(), I.owned_count.bytes(), I.pair_start.bytes(), I.pair_entry.bytes(),
+                   I.wall_count.bytes(), I.wall_start.bytes(), I.wall_entry.bytes(), I.wall_force.bytes(),
+                   I.wall_arm.bytes(), I.wall_touching.bytes(), I.wall_history.bytes(),
+                   I.scratch_wall_history.bytes(), I.keys.bytes(),
                    I.keys_sorted.bytes(), I.order_in.bytes(), I.order.bytes(), I.cell_start.bytes(),
                    I.cell_end.bytes(), I.cub_temp.bytes(), I.partial.bytes()})
     bytes += b;

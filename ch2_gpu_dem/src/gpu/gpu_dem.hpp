@@ -7,11 +7,12 @@
 //   rebuild (rare): cell key per particle → CUB radix sort → particle arrays reordered by cell →
 //     per particle a full neighbour list (CSR: count, CUB scan, fill) of partners with gap < 2 TOL,
 //     ordered by partner id, histories carried over from the old list by partner id; wall slots;
-//   step (two kernels, captured in CUDA graphs of 2^k steps): one thread per list entry
-//     evaluates each pair once, at the entry of its lower id, and stores its force there; then
-//     one thread per particle evaluates its wall contacts, sums its pair forces in DemSystem's
-//     order (no atomics) and integrates, Eq. 2.11–2.12, reading the state of step n from one
-//     buffer and writing step n+1 to the other;
+//     work lists (counts + CUB scans) of the pairs each particle owns and of the occupied slots;
+//   step (two kernels, captured in CUDA graphs of 2^k steps): one thread per contact evaluates
+//     each pair once, at the entry of its lower id, and each occupied wall slot, storing the
+//     force at the entry or slot; then one thread per particle sums its wall and pair forces in
+//     DemSystem's order (no atomics) and integrates, Eq. 2.11–2.12, reading the state of step n
+//     from one buffer and writing step n+1 to the other;
 //   check (every batch of steps): largest displacement since the rebuild and speed (CUB block
 //     reduction) read back; rebuild when a particle moved more than XRES or a moving wall did.
 #pragma once
