@@ -12,6 +12,7 @@
 #   scripts/gpu_build_and_test.sh full3d      # die3d_20000 full on the GPU, Table 2.6 moments
 #   scripts/gpu_build_and_test.sh bench60000  # die2d_60000, Table 2.4 (call again to continue)
 #   scripts/gpu_build_and_test.sh profile     # Nsight Compute: bandwidth of each kernel
+#   scripts/gpu_build_and_test.sh profilequick  # the same on the quick die2d_6000 (minutes)
 # Results go to $OUT/<stage>.tar.gz (run folders without checkpoints) and $OUT/<stage>.log.
 # Speed-up rows time N = 200000 GPU steps (the thesis's N) and 2000 cpu / cpu-mt steps (serial
 # 200000 steps would take hours); the table's speed-ups compare wall time per step.
@@ -113,6 +114,18 @@ case "$stage" in
         || echo "$1 profile stopped"
     done
     pack $runs/*-ncu
+    ;;
+  profilequick)  # Nsight Compute on the quick die2d_6000 (1500 discs) at 0.0382 s: one rebuild +
+    # 16 steps; the quick case is short enough to run to the moment under ncu
+    command -v ncu
+    timeout -s INT 200 \
+      ncu --profile-from-start off --graph-profiling node --launch-count 40 \
+        --section SpeedOfLight --section MemoryWorkloadAnalysis --section Occupancy \
+        --section LaunchStats --csv --page details \
+        $bin --case die2d_6000 --quick --sim gpu --threads "$threads" --bench 1000 --bench-cpu-steps 20 \
+             --set run.end_time=0.0382 --set "run.snapshots=[0.0382]" --set "speedup.moments=[0.0382]" \
+             --overwrite --out $runs/die2d_6000-quick-ncu > "$out/ncu_die2d_6000_quick.csv" \
+      || echo "profile stopped"
     ;;
   *) echo "unknown stage '$stage'" >&2; exit 2 ;;
 esac
