@@ -13,7 +13,10 @@
 #   scripts/gpu_build_and_test.sh bench60000  # die2d_60000, Table 2.4 (call again to continue)
 #   scripts/gpu_build_and_test.sh profile     # Nsight Compute: bandwidth of each kernel
 #   scripts/gpu_build_and_test.sh profilequick  # the same on the quick die2d_6000 (minutes)
-# Results go to $OUT/<stage>.tar.gz (run folders without checkpoints) and $OUT/<stage>.log.
+# Results go to $OUT/<stage>.tar.gz (run folders without checkpoints) and $OUT/<stage>.log;
+# full2d/full3d/bench60000 also return $OUT/<stage>_latest.chk.gz, so a fresh machine continues
+# the run: copy both files into an ignored folder (e.g. gpu_resume/), carry it, and call the
+# stage with PFDEM_RESUME=gpu_resume.
 # Speed-up rows time N = 200000 GPU steps (the thesis's N) and 2000 cpu / cpu-mt steps (serial
 # 200000 steps would take hours); the table's speed-ups compare wall time per step.
 set -euo pipefail
@@ -41,12 +44,21 @@ pack() {  # pack <run folder>...
 run_gpu() {
   local folder=$1
   shift
+  # A run carried from an earlier machine (PFDEM_RESUME=<folder> holding this stage's
+  # <stage>.tar.gz and <stage>_latest.chk.gz from $OUT of that call) continues from its checkpoint.
+  if [ -n "${PFDEM_RESUME:-}" ] && [ ! -f "$folder/checkpoint/latest.chk" ]; then
+    tar xzf "$PFDEM_RESUME/$stage.tar.gz"
+    mkdir -p "$folder/checkpoint"
+    gunzip -c "$PFDEM_RESUME/${stage}_latest.chk.gz" > "$folder/checkpoint/latest.chk"
+  fi
   local start=(--overwrite)
   [ -f "$folder/checkpoint/latest.chk" ] && start=(--restart "$folder/checkpoint/latest.chk")
   local rc=0
   timeout -s INT "${PFDEM_STAGE_SECONDS:-560}" $bin "$@" --sim gpu --threads "$threads" \
     "${start[@]}" --out "$folder" || rc=$?
   pack "$folder"
+  gzip -c "$folder/checkpoint/latest.chk" > "$out/${stage}_latest.chk.gz"
+  ls -l "$out/${stage}_latest.chk.gz"
   [ $rc -eq 0 ] || echo "run stopped (exit $rc): call the stage again to continue from its checkpoint"
   return $rc
 }
