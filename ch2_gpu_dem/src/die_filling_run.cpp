@@ -247,6 +247,7 @@ class DieFillingRun {
     out.put(max_overlap_);
     if (gpu_) gpu_->download_contacts(case_.system);
     case_.system.save(out);
+    out.put_vector(speedup_rows_);  // a restarted run's speedup.csv keeps the earlier moments
     out.commit(folder_.checkpoint_dir() / "latest.chk");
   }
 
@@ -261,6 +262,7 @@ class DieFillingRun {
     progress_ = in.get<RunProgress>();
     max_overlap_ = in.get<double>();
     case_.system.load(in);
+    if (!in.at_end()) speedup_rows_ = in.get_vector<SpeedupRow>();  // (absent before 2026-12-13)
     case_.system.settings.time_step_s = case_.safety * case_.system.rayleigh_time_step();
     log::info("restarted from {} at t = {} s (step {})", in.file().string(), case_.system.time_s,
               case_.system.step);

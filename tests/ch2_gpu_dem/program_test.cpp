@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "../support/program_runner.hpp"
 
@@ -79,6 +80,24 @@ TEST(Ch2Program, RestartIsBitIdentical) {
   EXPECT_TRUE(a == b) << "restarted run differs from the uninterrupted one";
   EXPECT_EQ(bytes(fs::path(straight) / "series" / "die_fill.csv"),
             bytes(fs::path(split) / "series" / "die_fill.csv"));
+}
+
+// The speed-up rows measured before a restart stay in series/speedup.csv after it.
+TEST(Ch2Program, RestartKeepsEarlierSpeedupRows) {
+  const std::string out = scratch("speedup_split");
+  const std::string args = "--case die2d_6000 --quick --set run.snapshots=[] --set speedup.steps=5 --out " + out;
+  ASSERT_EQ(run(args + " --set speedup.moments=[0.0002] --set run.end_time=0.0003").code, 0);
+  const Result resumed = run(args + " --set speedup.moments=[0.0002,0.0005] --set run.end_time=0.0006 "
+                             "--restart " + out + "/checkpoint");
+  ASSERT_EQ(resumed.code, 0) << resumed.output;
+  std::istringstream csv(bytes(fs::path(out) / "series" / "speedup.csv"));
+  std::string line;
+  std::vector<double> moments;
+  std::getline(csv, line);  // header
+  while (std::getline(csv, line)) moments.push_back(std::stod(line.substr(0, line.find(','))));
+  ASSERT_EQ(moments.size(), 2u) << bytes(fs::path(out) / "series" / "speedup.csv");
+  EXPECT_NEAR(moments[0], 0.0002, 1e-6);  // the row of the first part (the step ends past it)
+  EXPECT_NEAR(moments[1], 0.0005, 1e-6);
 }
 
 TEST(Ch2Program, InterruptWritesCheckpointAndRestartFinishes) {

@@ -69,6 +69,8 @@ class CheckpointReader {
     return s;
   }
   const std::filesystem::path& file() const { return file_; }
+  // True when every byte has been read (a section appended by a later version is absent).
+  bool at_end() const { return pos_ == buffer_.size(); }
 
  private:
   void take(void* out, size_t bytes);
