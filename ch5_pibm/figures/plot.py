@@ -94,7 +94,7 @@ def fig5_1(folder):
 
 
 def fig5_2(folder):
-    fig, ax = plt.subplots(figsize=(5, 5))
+    fig, ax = plt.subplots(figsize=(5, 6))
     nodes = np.arange(0, 8)
     xx, yy = np.meshgrid(nodes, nodes)
     ax.plot(xx, yy, "k.", ms=4)
@@ -104,14 +104,15 @@ def fig5_2(folder):
     X = np.array([3.3, 3.6])
     near = np.round(X).astype(int)
     lx, ly = np.meshgrid(near[0] + np.arange(-1, 2), near[1] + np.arange(-1, 2))
-    ax.plot(lx, ly, "s", mfc="none", mec="C0", ms=11, label="3 x 3 Lagrange nodes (Eq. 5.5)")
+    ax.plot(lx.ravel(), ly.ravel(), "s", mfc="none", mec="C0", ms=11, label="3 x 3 Lagrange nodes (Eq. 5.5)")
     first = np.floor(X).astype(int) - 1
     dx, dy = np.meshgrid(first[0] + np.arange(4), first[1] + np.arange(4))
-    ax.plot(dx, dy, "o", mfc="none", mec="C2", ms=16, label="4 x 4 cosine-delta nodes (Eq. 5.11)")
+    ax.plot(dx.ravel(), dy.ravel(), "o", mfc="none", mec="C2", ms=16, label="4 x 4 cosine-delta nodes (Eq. 5.11)")
     ax.plot(*X, "*", c="k", ms=14, label="X_l")
     ax.set_aspect("equal")
     ax.set_title("Fig. 5.2: PIBM, interpolation and spreading stencils")
-    ax.legend(loc="upper right", fontsize=7)
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.08), ncol=2, fontsize=7)  # below: off the nodes
+    fig.tight_layout()
     save(fig, folder, "fig5_2.png")
 
 
