@@ -2,14 +2,19 @@
 // equal spheres of the die3d material (d = 90 µm, ρ 1500, E 8.7 GPa, ν 0.3, μ 0.3) on an fcc
 // lattice (2D: hexagonal) at 0.999 d nearest-neighbour spacing in a walled box under gravity,
 // Hertz normal + Mindlin–Deresiewicz (Thornton–Yin) tangential, Δt = 5e-9 s.
-//   dem_bed_bench DIM NX NY NZ WARMUP_STEPS STEPS [THREADS]
+//   dem_bed_bench DIM NX NY NZ WARMUP_STEPS STEPS [THREADS] [shuffled]
+// ("shuffled": the particles stored in a random order, as a random generation leaves them, so a
+// particle's partners lie anywhere in memory instead of next to it)
 // prints particles, neighbour pairs per particle, contacts per particle and particle-steps/s,
 // per wall-clock second and per CPU second of the process (the steadier number on a shared
 // machine, where other jobs take the core away; with threads it sums their CPU time).
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <algorithm>
 #include <ctime>
+#include <random>
+#include <string>
 
 #include "pfdem/core/timer.hpp"
 #include "pfdem/dem/system.hpp"
@@ -21,7 +26,7 @@ namespace {
 constexpr double kDiameter = 90e-6, kDensity = 1500, kSpacing = 0.999 * kDiameter;
 
 template <int Dim>
-int run(int nx, int ny, int nz, long long warmup, long long steps, int threads) {
+int run(int nx, int ny, int nz, long long warmup, long long steps, int threads, bool shuffled) {
   dem::DemSystem<Dim> s;
   dem::Material m;
   m.name = "particle";
@@ -57,6 +62,7 @@ int run(int nx, int ny, int nz, long long warmup, long long steps, int threads) 
   s.settings.tolerance_m = 0.05 * kDiameter;
   s.settings.rebuild_distance_m = 0.05 * kDiameter;
   s.walls = dem::make_box<Dim>("box", Vec<Dim>::Zero(), hi, 0);
+  if (shuffled) std::shuffle(points.begin(), points.end(), std::mt19937_64(12345));
   for (const auto& p : points) s.particles.add(p, r, kDensity, 0, 0);
   ThreadPool pool(threads);
   s.settings.reject_initial_overlap = false;  // the lattice overlaps by 0.1 % of d, as in LIGGGHTS
@@ -83,12 +89,14 @@ int run(int nx, int ny, int nz, long long warmup, long long steps, int threads) 
 
 int main(int argc, char** argv) {
   if (argc < 7) {
-    std::fprintf(stderr, "usage: %s DIM NX NY NZ WARMUP_STEPS STEPS [THREADS]\n", argv[0]);
+    std::fprintf(stderr, "usage: %s DIM NX NY NZ WARMUP_STEPS STEPS [THREADS] [shuffled]\n", argv[0]);
     return 2;
   }
   const int dim = std::atoi(argv[1]), nx = std::atoi(argv[2]), ny = std::atoi(argv[3]),
             nz = std::atoi(argv[4]);
   const long long warmup = std::atoll(argv[5]), steps = std::atoll(argv[6]);
   const int threads = argc > 7 ? std::atoi(argv[7]) : 1;
-  return dim == 2 ? run<2>(nx, ny, nz, warmup, steps, threads) : run<3>(nx, ny, nz, warmup, steps, threads);
+  const bool shuffled = argc > 8 && std::string(argv[8]) == "shuffled";
+  return dim == 2 ? run<2>(nx, ny, nz, warmup, steps, threads, shuffled)
+                  : run<3>(nx, ny, nz, warmup, steps, threads, shuffled);
 }

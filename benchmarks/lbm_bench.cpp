@@ -56,13 +56,15 @@ void BM_CollideStream(benchmark::State& state) {
   state.counters["MLUPS"] = benchmark::Counter(updates * 1e-6, benchmark::Counter::kIsRate);
   state.SetBytesProcessed(static_cast<int64_t>(updates * 2 * 8 * L::q));
 }
+// n = 128 (D2Q9) and 24 (D3Q15) fit in the caches: their rate is the core's limit, to hold
+// against the memory-bound sizes (1024², 96³).
 BENCHMARK_TEMPLATE(BM_CollideStream, D2Q9)
-    ->ArgsProduct({{1, 2}, {1024}})
+    ->ArgsProduct({{1, 2}, {128, 1024}})
     ->ArgNames({"threads", "n"})
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(BM_CollideStream, D3Q15)
-    ->ArgsProduct({{1, 2}, {96}})
+    ->ArgsProduct({{1, 2}, {24, 96}})
     ->ArgNames({"threads", "n"})
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);

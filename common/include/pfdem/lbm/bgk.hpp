@@ -29,14 +29,27 @@ inline double equilibrium(int i, double rho, const std::array<double, L::dim>& u
   return L::w[i] * rho * (1.0 + 3.0 * cu + 4.5 * cu * cu - 1.5 * uu);
 }
 
-// The same for the stored deviations f̄ = f − w (fluid.hpp): f̄^eq_i = f^eq_i − w_i, written with
-// δρ = ρ − 1 so that no term of order 1 is rounded.
+// The same for the stored deviations f̄ = f − w (fluid.hpp), written with δρ = ρ − 1 so that no
+// term of order 1 is rounded, and split into the parts even and odd in e_i: the odd part changes
+// sign for the opposite direction ī (same weight), so f̄^eq_i = even + odd, f̄^eq_ī = even − odd
+// and a collision computes each pair of directions once. uu = u·u.
+struct EquilibriumParts {
+  double even, odd;
+};
+template <class L>
+inline EquilibriumParts equilibrium_parts(int i, double drho, double uu,
+                                          const std::array<double, L::dim>& u) {
+  const double cu = dot_e<L>(i, u);
+  const double rho = 1.0 + drho;
+  return {L::w[i] * (drho + rho * (4.5 * cu * cu - 1.5 * uu)), L::w[i] * (rho * (3.0 * cu))};
+}
+
 template <class L>
 inline double equilibrium_deviation(int i, double drho, const std::array<double, L::dim>& u) {
-  const double cu = dot_e<L>(i, u);
   double uu = 0.0;
   for (int d = 0; d < L::dim; ++d) uu += u[d] * u[d];
-  return L::w[i] * (drho + (1.0 + drho) * (3.0 * cu + 4.5 * cu * cu - 1.5 * uu));
+  const EquilibriumParts p = equilibrium_parts<L>(i, drho, uu, u);
+  return p.even + p.odd;
 }
 
 struct Bgk {
@@ -51,9 +64,16 @@ struct Bgk {
   void relax(std::array<double, L::q>& f_dev, double drho,
              const std::array<double, L::dim>& u) const {
     const double omega = 1.0 / tau;
+    double uu = 0.0;
+    for (int d = 0; d < L::dim; ++d) uu += u[d] * u[d];
 #pragma GCC unroll 32
-    for (int i = 0; i < L::q; ++i)
-      f_dev[i] -= omega * (f_dev[i] - equilibrium_deviation<L>(i, drho, u));
+    for (int i = 0; i < L::q; ++i) {
+      const int o = L::opposite[i];
+      if (o < i) continue;  // relaxed with its partner
+      const EquilibriumParts p = equilibrium_parts<L>(i, drho, uu, u);
+      f_dev[i] -= omega * (f_dev[i] - (p.even + p.odd));
+      if (o != i) f_dev[o] -= omega * (f_dev[o] - (p.even - p.odd));
+    }
   }
 };
 
