@@ -93,7 +93,7 @@ TEST(WallSpreading, RenormalizeKeepsAllAbsorbKeepsThePlainWeights) {
     for (int k = 0; k < r[1].size; ++k) sum_r += r[1].weight[k];
     for (int k = 0; k < a[1].size; ++k) {
       sum_a += a[1].weight[k];
-      EXPECT_DOUBLE_EQ(a[1].weight[k], cosine_delta(a[1].node[k] - y));
+      EXPECT_NEAR(a[1].weight[k], cosine_delta(a[1].node[k] - y), 1e-15);  // Eq. 4.11 itself
     }
     for (int i = int(std::floor(y)) - 1; i <= int(std::floor(y)) + 2; ++i)
       if (i >= 0) plain += cosine_delta(i - y);

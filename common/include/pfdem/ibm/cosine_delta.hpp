@@ -26,9 +26,11 @@ inline double cosine_delta(double a) {
   return std::abs(a) <= 2.0 ? 0.25 * (1.0 + std::cos(0.5 * std::numbers::pi * a)) : 0.0;
 }
 
-// Weights δ_h(i − X) of the nodes i = ⌊X⌋ − 1 … ⌊X⌋ + 2 (lattice units, h = 1) along an axis of n
-// nodes; the 1/h^d of Eq. 4.11 is 1 in lattice units.
-inline AxisStencil<4> cosine_delta_stencil(double x_lu, int n, bool periodic) {
+// Plain weights δ_h(i − X) of the nodes i = ⌊X⌋ − 1 … ⌊X⌋ + 2 (lattice units, h = 1) along an
+// axis of n nodes; along a wall or open axis the nodes outside the box are dropped, and `sum`
+// receives the total of the kept weights (1 away from the faces). The 1/h^d of Eq. 4.11 is 1 in
+// lattice units.
+inline AxisStencil<4> cosine_delta_weights(double x_lu, int n, bool periodic, double& sum) {
   AxisStencil<4> s;
   const double base = std::floor(x_lu);
   const int first = static_cast<int>(base) - 1;
@@ -38,7 +40,7 @@ inline AxisStencil<4> cosine_delta_stencil(double x_lu, int n, bool periodic) {
   const double sn = std::sin(half_pi_t), cs = std::cos(half_pi_t);
   const double weight[4] = {0.25 * (1.0 - sn), 0.25 * (1.0 + cs), 0.25 * (1.0 + sn),
                             0.25 * (1.0 - cs)};
-  double sum = 0.0;
+  sum = 0.0;
   for (int k = 0; k < 4; ++k) {
     const int i = first + k;
     if (!periodic && (i < 0 || i >= n)) continue;
@@ -46,6 +48,13 @@ inline AxisStencil<4> cosine_delta_stencil(double x_lu, int n, bool periodic) {
     s.weight[s.size] = weight[k];
     sum += s.weight[s.size++];
   }
+  return s;
+}
+
+// The same weights rescaled to sum 1 (the renormalized stencil of the module comment).
+inline AxisStencil<4> cosine_delta_stencil(double x_lu, int n, bool periodic) {
+  double sum;
+  AxisStencil<4> s = cosine_delta_weights(x_lu, n, periodic, sum);
   for (int k = 0; k < s.size; ++k) s.weight[k] /= sum;
   return s;
 }

@@ -44,16 +44,17 @@ std::array<AxisStencil<4>, L::dim> delta_stencils(const lbm::Fluid<L>& fluid,
 template <class L>
 std::array<AxisStencil<4>, L::dim> spreading_stencils(const lbm::Fluid<L>& fluid, const Vec<L::dim>& x_lu,
                                                       WallSpreading mode, double& kept) {
-  auto axes = delta_stencils(fluid, x_lu);
   kept = 1.0;
-  if (mode == WallSpreading::renormalize) return axes;
+  if (mode == WallSpreading::renormalize) return delta_stencils(fluid, x_lu);
+  std::array<AxisStencil<4>, L::dim> axes;
   for (int a = 0; a < L::dim; ++a) {
-    if (fluid.boundaries().periodic(a)) continue;
-    double sum = 0;
-    for (int k = 0; k < axes[a].size; ++k) {
-      axes[a].weight[k] = cosine_delta(axes[a].node[k] - x_lu[a]);
-      sum += axes[a].weight[k];
+    const bool periodic = fluid.boundaries().periodic(a);
+    if (periodic) {
+      axes[a] = cosine_delta_stencil(x_lu[a], fluid.grid().n[a], true);
+      continue;
     }
+    double sum;
+    axes[a] = cosine_delta_weights(x_lu[a], fluid.grid().n[a], false, sum);
     kept *= sum;
   }
   return axes;
