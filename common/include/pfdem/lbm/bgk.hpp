@@ -20,13 +20,19 @@ inline double dot_e(int i, const std::array<double, L::dim>& v) {
   return s;
 }
 
+// u·u, summed in axis order.
+template <std::size_t D>
+inline double squared(const std::array<double, D>& u) {
+  double uu = 0.0;
+  for (std::size_t d = 0; d < D; ++d) uu += u[d] * u[d];
+  return uu;
+}
+
 // Eq. 4.3 / 5.3 for direction i.
 template <class L>
 inline double equilibrium(int i, double rho, const std::array<double, L::dim>& u) {
   const double cu = dot_e<L>(i, u);
-  double uu = 0.0;
-  for (int d = 0; d < L::dim; ++d) uu += u[d] * u[d];
-  return L::w[i] * rho * (1.0 + 3.0 * cu + 4.5 * cu * cu - 1.5 * uu);
+  return L::w[i] * rho * (1.0 + 3.0 * cu + 4.5 * cu * cu - 1.5 * squared(u));
 }
 
 // The same for the stored deviations f̄ = f − w (fluid.hpp), written with δρ = ρ − 1 so that no
@@ -46,9 +52,7 @@ inline EquilibriumParts equilibrium_parts(int i, double drho, double uu,
 
 template <class L>
 inline double equilibrium_deviation(int i, double drho, const std::array<double, L::dim>& u) {
-  double uu = 0.0;
-  for (int d = 0; d < L::dim; ++d) uu += u[d] * u[d];
-  const EquilibriumParts p = equilibrium_parts<L>(i, drho, uu, u);
+  const EquilibriumParts p = equilibrium_parts<L>(i, drho, squared(u), u);
   return p.even + p.odd;
 }
 
@@ -64,8 +68,7 @@ struct Bgk {
   void relax(std::array<double, L::q>& f_dev, double drho,
              const std::array<double, L::dim>& u) const {
     const double omega = 1.0 / tau;
-    double uu = 0.0;
-    for (int d = 0; d < L::dim; ++d) uu += u[d] * u[d];
+    const double uu = squared(u);
 #pragma GCC unroll 32
     for (int i = 0; i < L::q; ++i) {
       const int o = L::opposite[i];
