@@ -2,9 +2,10 @@
 // equal spheres of the die3d material (d = 90 µm, ρ 1500, E 8.7 GPa, ν 0.3, μ 0.3) on an fcc
 // lattice (2D: hexagonal) at 0.999 d nearest-neighbour spacing in a walled box under gravity,
 // Hertz normal + Mindlin–Deresiewicz (Thornton–Yin) tangential, Δt = 5e-9 s.
-//   dem_bed_bench DIM NX NY NZ WARMUP_STEPS STEPS [THREADS] [shuffled]
-// ("shuffled": the particles stored in a random order, as a random generation leaves them, so a
-// particle's partners lie anywhere in memory instead of next to it)
+//   dem_bed_bench DIM NX NY NZ WARMUP_STEPS STEPS [THREADS] [shuffled] [sorted]
+// ("shuffled": the particles created in a random order, as a random generation leaves them, so a
+// particle's partners lie anywhere in memory instead of next to it; "sorted": the system stores
+// them in spatial order at each rebuild, DemSettings::sort_at_rebuild)
 // prints particles, neighbour pairs per particle, contacts per particle and particle-steps/s,
 // per wall-clock second and per CPU second of the process (the steadier number on a shared
 // machine, where other jobs take the core away; with threads it sums their CPU time).
@@ -26,7 +27,8 @@ namespace {
 constexpr double kDiameter = 90e-6, kDensity = 1500, kSpacing = 0.999 * kDiameter;
 
 template <int Dim>
-int run(int nx, int ny, int nz, long long warmup, long long steps, int threads, bool shuffled) {
+int run(int nx, int ny, int nz, long long warmup, long long steps, int threads, bool shuffled,
+        bool sorted) {
   dem::DemSystem<Dim> s;
   dem::Material m;
   m.name = "particle";
@@ -66,6 +68,7 @@ int run(int nx, int ny, int nz, long long warmup, long long steps, int threads, 
   for (const auto& p : points) s.particles.add(p, r, kDensity, 0, 0);
   ThreadPool pool(threads);
   s.settings.reject_initial_overlap = false;  // the lattice overlaps by 0.1 % of d, as in LIGGGHTS
+  s.settings.sort_at_rebuild = sorted;
   s.initialize(pool);
   s.advance(warmup, pool);
   Stopwatch watch;
@@ -95,14 +98,19 @@ int run(int nx, int ny, int nz, long long warmup, long long steps, int threads, 
 
 int main(int argc, char** argv) {
   if (argc < 7) {
-    std::fprintf(stderr, "usage: %s DIM NX NY NZ WARMUP_STEPS STEPS [THREADS] [shuffled]\n", argv[0]);
+    std::fprintf(stderr, "usage: %s DIM NX NY NZ WARMUP_STEPS STEPS [THREADS] [shuffled] [sorted]\n",
+                 argv[0]);
     return 2;
   }
   const int dim = std::atoi(argv[1]), nx = std::atoi(argv[2]), ny = std::atoi(argv[3]),
             nz = std::atoi(argv[4]);
   const long long warmup = std::atoll(argv[5]), steps = std::atoll(argv[6]);
   const int threads = argc > 7 ? std::atoi(argv[7]) : 1;
-  const bool shuffled = argc > 8 && std::string(argv[8]) == "shuffled";
-  return dim == 2 ? run<2>(nx, ny, nz, warmup, steps, threads, shuffled)
-                  : run<3>(nx, ny, nz, warmup, steps, threads, shuffled);
+  bool shuffled = false, sorted = false;
+  for (int a = 8; a < argc; ++a) {
+    shuffled |= std::string(argv[a]) == "shuffled";
+    sorted |= std::string(argv[a]) == "sorted";
+  }
+  return dim == 2 ? run<2>(nx, ny, nz, warmup, steps, threads, shuffled, sorted)
+                  : run<3>(nx, ny, nz, warmup, steps, threads, shuffled, sorted);
 }

@@ -118,6 +118,9 @@ DieFillingCase<Dim> load_die_filling(const Config& config) {
   s.settings.rebuild_distance_m = config.real("dem.rebuild_distance", Bounds::positive());
   s.settings.box_size_m = config.real("dem.box_size", 0.0, Bounds::non_negative());
   s.settings.max_overlap_fraction = config.real("dem.max_overlap", 0.1, Bounds{0.0, 1.0, true, false});
+  // The CPU simulators store the particles in spatial order at each rebuild (the generation
+  // leaves them random); nothing in this chapter keeps particle indices. Off: creation order.
+  s.settings.sort_at_rebuild = config.boolean("dem.spatial_sort", true);
 
   c.end_time_s = config.real("run.end_time", Bounds::positive());
   c.figure = config.string("run.figure", Dim == 2 ? "fig2_9" : "fig2_10");

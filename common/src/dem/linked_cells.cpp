@@ -137,6 +137,24 @@ void LinkedCells<Dim>::rebuild(const std::vector<Vec<Dim>>& position,
 }
 
 template <int Dim>
+std::vector<uint32_t> spatial_order(const std::vector<Vec<Dim>>& position, const Vec<Dim>& lo,
+                                    double cell) {
+  constexpr int bits = 64 / Dim;  // per coordinate: 32 in 2D, 21 in 3D
+  constexpr double top = double((uint64_t(1) << bits) - 1);
+  std::vector<std::pair<uint64_t, uint32_t>> keyed(position.size());
+  for (size_t i = 0; i < position.size(); ++i) {
+    uint64_t key = 0;  // the cell's coordinates, the last one most significant
+    for (int d = 0; d < Dim; ++d)
+      key |= uint64_t(std::clamp(std::floor((position[i][d] - lo[d]) / cell), 0.0, top)) << (d * bits);
+    keyed[i] = {key, uint32_t(i)};
+  }
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<uint32_t> order(position.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = keyed[i].second;
+  return order;
+}
+
+template <int Dim>
 std::vector<std::pair<uint32_t, uint32_t>> brute_force_pairs(const std::vector<Vec<Dim>>& position,
                                                              const std::vector<double>& radius,
                                                              double tolerance) {
@@ -151,6 +169,8 @@ std::vector<std::pair<uint32_t, uint32_t>> brute_force_pairs(const std::vector<V
 
 template class LinkedCells<2>;
 template class LinkedCells<3>;
+template std::vector<uint32_t> spatial_order<2>(const std::vector<Vec<2>>&, const Vec<2>&, double);
+template std::vector<uint32_t> spatial_order<3>(const std::vector<Vec<3>>&, const Vec<3>&, double);
 template std::vector<std::pair<uint32_t, uint32_t>> brute_force_pairs<2>(
     const std::vector<Vec<2>>&, const std::vector<double>&, double);
 template std::vector<std::pair<uint32_t, uint32_t>> brute_force_pairs<3>(

@@ -28,7 +28,7 @@ io::PolyData particles_to_polydata(const DemSystem<Dim>& system) {
     push_angular(omega, P.angular_velocity[i]);
     push3<Dim>(force, P.force[i]);
     density.push_back(P.density[i]);
-    id.push_back(int64_t(i));
+    id.push_back(int64_t(P.id[i]));
     type.push_back(P.type[i]);
   }
   data.add("radius", 1).values = std::move(radius);

@@ -8,7 +8,9 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
+#include <numeric>
 #include <sstream>
 #include <type_traits>
 #include <utility>
@@ -76,7 +78,7 @@ void DemSystem<Dim>::initialize(ThreadPool& pool) {
     r_max = std::max(r_max, particles.radius[i]);
     for (int d = 0; d < Dim; ++d)
       if (!(particles.position[i][d] >= s.domain_lo[d] && particles.position[i][d] <= s.domain_hi[d]))
-        throw InputError(format("particle {} position", i), describe<Dim>(particles.position[i]),
+        throw InputError(format("particle {} position", particles.id[i]), describe<Dim>(particles.position[i]),
                          "inside the domain " + describe<Dim>(s.domain_lo) + " – " +
                              describe<Dim>(s.domain_hi));
   }
@@ -94,7 +96,7 @@ void DemSystem<Dim>::initialize(ThreadPool& pool) {
       const double gap = norm(particles.position[j] - particles.position[i]) -
                          particles.radius[i] - particles.radius[j];
       if (gap < -1e-6 * particles.radius[i])
-        throw InputError(format("particles {} and {}", i, j),
+        throw InputError(format("particles {} and {}", particles.id[i], particles.id[j]),
                          format("overlap {} m at {} and {}", -gap, describe<Dim>(particles.position[i]),
                                 describe<Dim>(particles.position[j])),
                          "no overlap at the start");
@@ -127,8 +129,63 @@ void DemSystem<Dim>::rebuild_wall_list() {
 }
 
 template <int Dim>
+void DemSystem<Dim>::sort_particles() {
+  const size_t n = particles.size();
+  double r_max = 0;
+  for (double r : particles.radius) r_max = std::max(r_max, r);
+  const std::vector<uint32_t> order =
+      spatial_order<Dim>(particles.position, settings.domain_lo, 2 * r_max);
+  std::vector<uint32_t> new_index(n);
+  for (size_t i = 0; i < n; ++i) new_index[order[i]] = uint32_t(i);
+
+  // The histories of the touching pairs under the new numbers, each pair listed by its lower
+  // index as the half list wants (mirrored when that swaps its bodies); the rebuild that follows
+  // carries them into the new list as it carries any listed pair's.
+  struct Carried {
+    uint32_t owner, partner;
+    ContactHistory<Dim> history;
+  };
+  std::vector<Carried> carried;
+  for (size_t i = 0; pairs_.start.size() == n + 1 && i < n; ++i)
+    for (uint32_t k = pairs_.start[i]; k < pairs_.start[i + 1]; ++k) {
+      if (!pairs_.history[k].active()) continue;
+      const uint32_t a = new_index[i], b = new_index[pairs_.partner[k]];
+      carried.push_back(a < b ? Carried{a, b, pairs_.history[k]}
+                              : Carried{b, a, pairs_.history[k].mirrored()});
+    }
+  std::sort(carried.begin(), carried.end(), [](const Carried& x, const Carried& y) {
+    return std::pair(x.owner, x.partner) < std::pair(y.owner, y.partner);
+  });
+  NeighborList<Dim> renumbered;
+  renumbered.start.assign(n + 1, 0);
+  for (const Carried& c : carried) {
+    ++renumbered.start[c.owner + 1];
+    renumbered.partner.push_back(c.partner);
+    renumbered.history.push_back(c.history);
+  }
+  for (size_t i = 0; i < n; ++i) renumbered.start[i + 1] += renumbered.start[i];
+  pairs_ = std::move(renumbered);
+
+  // Wall candidates and their histories move with their particle.
+  if (wall_list_.start.size() == n + 1) {
+    WallList moved;
+    moved.start.assign(n + 1, 0);
+    for (size_t i = 0; i < n; ++i) {
+      for (uint32_t k = wall_list_.start[order[i]]; k < wall_list_.start[order[i] + 1]; ++k) {
+        moved.wall.push_back(wall_list_.wall[k]);
+        moved.history.push_back(wall_list_.history[k]);
+      }
+      moved.start[i + 1] = uint32_t(moved.wall.size());
+    }
+    wall_list_ = std::move(moved);
+  }
+  particles.permute(order);
+}
+
+template <int Dim>
 void DemSystem<Dim>::rebuild(ThreadPool& pool) {
   ScopedTimer timer(timers, "search");
+  if (settings.sort_at_rebuild) sort_particles();
   cells_->rebuild(particles.position, particles.radius, settings.tolerance_m, pairs_, pool);
   rebuild_wall_list();
   reference_position_ = particles.position;
@@ -424,13 +481,13 @@ void DemSystem<Dim>::step_with(const Model& law, ThreadPool& pool) {
     counters_.max_overlap_ratio = std::max(counters_.max_overlap_ratio, thread_overlap_[size_t(t)]);
     if (thread_bad_[size_t(t)] >= 0)
       throw RuntimeFailure(format("particle {} has a non-finite position at step {}, t = {} s",
-                                  thread_bad_[size_t(t)], step, time_s));
+                                  P.id[size_t(thread_bad_[size_t(t)])], step, time_s));
   }
   if (counters_.max_overlap_ratio > settings.max_overlap_fraction)
     throw RuntimeFailure(format(
         "overlap reached {} of a radius (limit {}) at particle {} at {}, step {}, t = {} s: the "
         "time step is too large or the material too soft", counters_.max_overlap_ratio,
-        settings.max_overlap_fraction, worst_particle, describe<Dim>(particles.position[worst_particle]),
+        settings.max_overlap_fraction, particles.id[worst_particle], describe<Dim>(particles.position[worst_particle]),
         step, time_s));
   ++step;
   time_s += dt;
@@ -448,7 +505,7 @@ void DemSystem<Dim>::advance(long long steps, ThreadPool& pool) {
                 if (!(particles.position[i][d] >= settings.domain_lo[d] &&
                       particles.position[i][d] <= settings.domain_hi[d]))
                   throw RuntimeFailure(format("particle {} left the domain at {} (step {}, t = {} s)",
-                                              i, describe<Dim>(particles.position[i]), step, time_s));
+                                              particles.id[i], describe<Dim>(particles.position[i]), step, time_s));
             rebuild(pool);
           }
           step_with(law, pool);
@@ -492,8 +549,16 @@ DemEnergy DemSystem<Dim>::energy() const {
   return e;
 }
 
+namespace {
+// Checkpoints from 2026-12-16 on start with this tag, then the particle ids after the types;
+// earlier ones start with the time. The tag read as a double is a NaN, which no saved time is,
+// so an old checkpoint is never mistaken for a new one.
+constexpr uint64_t kStateWithIds = 0x7ff8'0000'5046'0002;
+}  // namespace
+
 template <int Dim>
 void DemSystem<Dim>::save(CheckpointWriter& out) const {
+  out.put(kStateWithIds);
   out.put(time_s);
   out.put(step);
   const auto& P = particles;
@@ -508,6 +573,7 @@ void DemSystem<Dim>::save(CheckpointWriter& out) const {
   out.put_vector(P.density);
   out.put_vector(P.material);
   out.put_vector(P.type);
+  out.put_vector(P.id);
   out.put_vector(pairs_.start);
   out.put_vector(pairs_.partner);
   out.put_vector(pairs_.history);
@@ -524,7 +590,9 @@ void DemSystem<Dim>::save(CheckpointWriter& out) const {
 
 template <int Dim>
 void DemSystem<Dim>::load(CheckpointReader& in) {
-  time_s = in.get<double>();
+  const auto first = in.get<uint64_t>();
+  const bool with_ids = first == kStateWithIds;
+  time_s = with_ids ? in.get<double>() : std::bit_cast<double>(first);
   step = in.get<long long>();
   auto& P = particles;
   P.position = in.get_vector<Vec<Dim>>();
@@ -538,6 +606,12 @@ void DemSystem<Dim>::load(CheckpointReader& in) {
   P.density = in.get_vector<double>();
   P.material = in.get_vector<int32_t>();
   P.type = in.get_vector<int32_t>();
+  if (with_ids) {
+    P.id = in.get_vector<uint32_t>();
+  } else {  // stored in creation order
+    P.id.resize(P.size());
+    std::iota(P.id.begin(), P.id.end(), 0u);
+  }
   pairs_.start = in.get_vector<uint32_t>();
   pairs_.partner = in.get_vector<uint32_t>();
   pairs_.history = in.get_vector<ContactHistory<Dim>>();

@@ -80,5 +80,25 @@ TEST(LinkedCells, MatchesBruteForce3D) {
   check_random_set<3>(1500, 4.3e-4, 2);
 }
 
+// A shuffled 4 × 4 × 3 grid of cell centres comes back row by row: the cell (x, y, z) at rank
+// x + 4 y + 16 z; every particle exactly once.
+TEST(LinkedCells, SpatialOrderGoesRowByRow) {
+  std::vector<Vec3> x;
+  for (int z = 0; z < 3; ++z)
+    for (int y = 0; y < 4; ++y)
+      for (int c = 0; c < 4; ++c) x.push_back(Vec3(c + 0.5, y + 0.5, z + 0.5));
+  Rng rng(3);
+  for (size_t i = x.size() - 1; i > 0; --i) std::swap(x[i], x[size_t(rng.uniform() * double(i + 1)) % (i + 1)]);
+  const std::vector<uint32_t> order = spatial_order<3>(x, Vec3::Zero(), 1.0);
+  ASSERT_EQ(order.size(), x.size());
+  std::set<uint32_t> seen(order.begin(), order.end());
+  EXPECT_EQ(seen.size(), x.size());
+  for (size_t rank = 0; rank < order.size(); ++rank) {
+    const Vec3& p = x[order[rank]];
+    EXPECT_EQ(size_t(p.x()) + 4 * size_t(p.y()) + 16 * size_t(p.z()), rank)
+        << "cell (" << p.transpose() << ")";
+  }
+}
+
 }  // namespace
 }  // namespace pfdem::dem

@@ -11,6 +11,7 @@
 
 #include "dem_test_util.hpp"
 #include "pfdem/core/errors.hpp"
+#include "pfdem/core/rng.hpp"
 #include "pfdem/dem/generation.hpp"
 
 namespace pfdem::dem {
@@ -68,9 +69,10 @@ std::vector<unsigned char> state_bytes(const DemSystem<Dim>& s) {
   return bytes;
 }
 
-TEST(DemSystem, RestartIsBitIdentical) {
+void check_restart(bool sort_at_rebuild) {
   auto straight = gas_in_box<3>(200, 0.3, 11);
   straight.settings.gravity = Vec3(0, 0, -9.8);
+  straight.settings.sort_at_rebuild = sort_at_rebuild;
   auto interrupted = straight;
   ThreadPool pool(1);
   straight.initialize(pool);
@@ -84,18 +86,26 @@ TEST(DemSystem, RestartIsBitIdentical) {
   out.commit(file);
   auto restarted = gas_in_box<3>(200, 0.3, 11);  // same set-up, state from the file
   restarted.settings.gravity = Vec3(0, 0, -9.8);
+  restarted.settings.sort_at_rebuild = sort_at_rebuild;
   CheckpointReader in(file);
   restarted.load(in);
   restarted.initialize(pool);
   restarted.advance(3000 - 1234, pool);
   EXPECT_EQ(restarted.step, straight.step);
   EXPECT_TRUE(state_bytes(restarted) == state_bytes(straight));
+  EXPECT_EQ(restarted.particles.id, straight.particles.id);
   std::filesystem::remove(file);
 }
 
+TEST(DemSystem, RestartIsBitIdentical) {
+  check_restart(false);
+  check_restart(true);
+}
+
 template <int Dim>
-void check_thread_counts(size_t n) {
+void check_thread_counts(size_t n, bool sort_at_rebuild) {
   auto one = gas_in_box<Dim>(n, 0.3, 5);
+  one.settings.sort_at_rebuild = sort_at_rebuild;
   Vec<Dim> g = Vec<Dim>::Zero();
   g[Dim - 1] = -9.8;
   one.settings.gravity = g;
@@ -113,8 +123,77 @@ void check_thread_counts(size_t n) {
 }
 
 TEST(DemSystem, ThreadCountDoesNotChangeResults) {
-  check_thread_counts<2>(400);
-  check_thread_counts<3>(300);
+  check_thread_counts<2>(400, false);
+  check_thread_counts<3>(300, false);
+  check_thread_counts<3>(300, true);
+}
+
+// Storing the particles in spatial order at the rebuilds renumbers every list and mirrors the
+// histories of the pairs whose bodies swap; the motion must stay the same up to the round-off of
+// summing a particle's forces in another order. A square (2D) / simple cubic (3D) lattice of
+// pressed frictional particles, created in random order and shaken: every contact lasts across
+// the rebuilds, so a lost or unmirrored tangential history would show at the 1e-3 level.
+template <int Dim>
+void check_sorting(int per_side) {
+  // Walls at the lattice's outer surfaces, pressed as hard as the particles are on each other.
+  const double r = 1e-4, spacing = 0.998 * 2 * r, side = (per_side - 1) * spacing + 2 * spacing;
+  // XRES of 1e-8 m: the vibrating lattice triggers rebuilds.
+  auto creation_order = testing::empty_system<Dim>(Vec<Dim>::Zero(), Vec<Dim>::Constant(side), 0, 1e-8);
+  creation_order.materials = {testing::glass_like(8.7e9, 0.3, 0.3)};
+  creation_order.walls = make_box<Dim>("box", Vec<Dim>::Constant(spacing - 0.998 * r),
+                                       Vec<Dim>::Constant(per_side * spacing + 0.998 * r), 0);
+  std::vector<Vec<Dim>> sites;
+  for (int k = 0; k < (Dim == 3 ? per_side : 1); ++k)
+    for (int j = 0; j < per_side; ++j)
+      for (int i = 0; i < per_side; ++i) {
+        Vec<Dim> x;
+        x[0] = spacing * (i + 1);
+        x[1] = spacing * (j + 1);
+        if constexpr (Dim == 3) x[2] = spacing * (k + 1);
+        sites.push_back(x);
+      }
+  Rng rng(21);
+  for (size_t i = sites.size() - 1; i > 0; --i) std::swap(sites[i], sites[size_t(rng.uniform() * double(i + 1)) % (i + 1)]);
+  for (const auto& x : sites) {
+    Vec<Dim> v;
+    for (int d = 0; d < Dim; ++d) v[d] = rng.uniform(-0.01, 0.01);
+    creation_order.particles.add(x, r, 1500, 0, int32_t(creation_order.particles.size() % 7), v);
+  }
+  Vec<Dim> g = Vec<Dim>::Zero();
+  g[Dim - 1] = -9.8;
+  creation_order.settings.gravity = g;
+  creation_order.settings.reject_initial_overlap = false;  // pressed lattice
+  creation_order.settings.time_step_s = 0.1 * creation_order.rayleigh_time_step();
+  ThreadPool pool(2);
+  creation_order.initialize(pool);
+  creation_order.advance(1000, pool);  // contacts with tangential histories
+  auto sorted = creation_order;
+  sorted.settings.sort_at_rebuild = true;  // from its next rebuild on
+  creation_order.advance(3000, pool);
+  sorted.advance(3000, pool);
+  const size_t n = sites.size();
+  ASSERT_GT(sorted.counters().rebuilds, 2) << "too few rebuilds to test the renumbering";
+  ASSERT_GT(sorted.counters().contacts, n);
+  EXPECT_EQ(sorted.counters().contacts, creation_order.counters().contacts);
+  size_t moved = 0;
+  double worst = 0;
+  for (size_t i = 0; i < n; ++i) {
+    const uint32_t id = sorted.particles.id[i];
+    moved += id != i;
+    worst = std::max(worst, (sorted.particles.position[i] - creation_order.particles.position[id]).norm() /
+                                creation_order.particles.position[id].norm());
+    EXPECT_EQ(sorted.particles.type[i], creation_order.particles.type[id]);
+  }
+  std::printf("%dD lattice, %zu particles, %zu contacts, %lld rebuilds: %zu stored elsewhere after "
+              "sorting, largest relative position difference %.2e\n", Dim, n,
+              sorted.counters().contacts, sorted.counters().rebuilds, moved, worst);
+  EXPECT_GT(moved, n / 2);
+  EXPECT_LT(worst, 1e-10);
+}
+
+TEST(DemSystem, SpatialSortingChangesOnlyRoundOff) {
+  check_sorting<2>(20);
+  check_sorting<3>(7);
 }
 
 TEST(DemSystem, RejectsBadSetUps) {

@@ -30,6 +30,15 @@ struct ContactHistory {
   T max_normal_force = 0;
 
   PFDEM_HD auto active() const { return normal_force_prev > 0 || max_overlap > 0; }
+
+  // The same history seen with bodies 1 and 2 swapped: the vectors of body 1's frame change
+  // sign (the normal, the relative displacement and T all do), the scalars along them do not.
+  ContactHistory mirrored() const {
+    ContactHistory h = *this;
+    h.tangential_force = -tangential_force;
+    h.axis = -axis;
+    return h;
+  }
 };
 
 // Calls f(h.member...) for every stored number of the histories h..., vector components one

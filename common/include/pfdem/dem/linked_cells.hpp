@@ -56,6 +56,15 @@ class LinkedCells {
   std::vector<std::vector<uint32_t>> thread_counts_;
 };
 
+// The particles in the order of cells of side `cell` from `lo`, row by row (x fastest, then y,
+// then z, as the boxes are numbered): particles close in space get close indices, so the two
+// bodies of a contact share cache lines, and a thread's range of particles is a slab of space.
+// order[i] is the particle to store at index i; particles in one cell keep their order. (A
+// Z-order curve was 6 % slower on the 3D bed of benchmarks/dem_bed_bench.cpp.)
+template <int Dim>
+std::vector<uint32_t> spatial_order(const std::vector<Vec<Dim>>& position, const Vec<Dim>& lo,
+                                    double cell);
+
 // All pairs with gap < 2 tol by brute force (the reference the tests compare against).
 template <int Dim>
 std::vector<std::pair<uint32_t, uint32_t>> brute_force_pairs(

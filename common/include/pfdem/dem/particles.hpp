@@ -5,6 +5,8 @@
 
 #include <cstdint>
 #include <numbers>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "pfdem/core/vec.hpp"
@@ -24,12 +26,16 @@ struct Particles {
   std::vector<double> density;
   std::vector<int32_t> material;  // index into the system's materials
   std::vector<int32_t> type;      // user label (light/heavy, large/small)
+  // Index at creation: stays with the particle when the system stores the particles in spatial
+  // order (DemSettings::sort_at_rebuild), so outputs can follow one particle.
+  std::vector<uint32_t> id;
   double depth = 0;               // 2D: disc thickness (0 → the diameter, per particle)
 
   size_t size() const { return position.size(); }
 
   void add(const Vec<Dim>& x, double r, double rho, int32_t mat, int32_t label,
            const Vec<Dim>& v = Vec<Dim>::Zero()) {
+    id.push_back(uint32_t(size()));
     position.push_back(x);
     velocity.push_back(v);
     angular_velocity.push_back(zero_angular<Dim>());
@@ -50,6 +56,27 @@ struct Particles {
     density.push_back(rho);
     material.push_back(mat);
     type.push_back(label);
+  }
+
+  // Stores the particles in the order `order` (new index i holds old particle order[i]).
+  void permute(const std::vector<uint32_t>& order) {
+    const auto reorder = [&](auto& values) {
+      std::remove_reference_t<decltype(values)> moved(values.size());
+      for (size_t i = 0; i < order.size(); ++i) moved[i] = values[order[i]];
+      values = std::move(moved);
+    };
+    reorder(position);
+    reorder(velocity);
+    reorder(angular_velocity);
+    reorder(force);
+    reorder(external_force);
+    reorder(radius);
+    reorder(mass);
+    reorder(inertia);
+    reorder(density);
+    reorder(material);
+    reorder(type);
+    reorder(id);
   }
 };
 

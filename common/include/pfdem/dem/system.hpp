@@ -40,6 +40,11 @@ struct DemSettings {
   double box_size_m = 0;           // linked-cell box side (0: 2 (R_max + TOL))
   double max_overlap_fraction = 0.1;  // blow-up guard: overlap / radius of the smaller body
   bool reject_initial_overlap = true;  // DESIGN §4; off only for deliberately pre-stressed packings
+  // Store the particles in spatial order (spatial_order, linked_cells.hpp) at every neighbour-
+  // list rebuild: contacts then read nearby memory, which pays when particles are created or
+  // mixed in random order. Indices change (Particles::id follows each particle), so only for
+  // callers that keep no particle indices of their own.
+  bool sort_at_rebuild = false;
 };
 
 struct DemCounters {
@@ -110,6 +115,8 @@ class DemSystem {
   void touching_pair_forces(const Model& law, uint32_t first, size_t count, double& worst,
                             size_t& worst_particle);
   void rebuild(ThreadPool& pool);
+  // Reorders the particles (sort_at_rebuild) and renumbers the lists' histories to match.
+  void sort_particles();
   void rebuild_wall_list();
   bool needs_rebuild() const;
   void mark_touching();
