@@ -251,6 +251,10 @@ PFDEM_HD Angular<Dim, Lanes> angular_lanes_of(const F& f) {  // f(l) returns an 
 }
 }  // namespace
 
+namespace {
+constexpr size_t kPrefetchAhead = 8;  // contacts
+}  // namespace
+
 template <int Dim>
 template <class Model>
 void DemSystem<Dim>::touching_pair_forces(const Model& law, uint32_t first, size_t count,
@@ -266,11 +270,21 @@ void DemSystem<Dim>::touching_pair_forces(const Model& law, uint32_t first, size
       worst_particle = i;
     }
   };
+  // The histories are read in pair order but far apart (one listed pair in five to fifteen
+  // touches, 104 bytes each, megabytes in all): fetched a few contacts ahead, their memory
+  // latency overlaps the work on the contacts before.
+  const auto prefetch_history = [&](uint32_t pair) {
+    const auto* bytes = reinterpret_cast<const char*>(&pairs_.history[pair]);
+    __builtin_prefetch(bytes, 1);
+    __builtin_prefetch(bytes + sizeof(ContactHistory<Dim>) - 1, 1);
+  };
   if constexpr (LaneLaw<Model, Dim>) {
     // kLanes contacts at a time, lane l holding touch[b + l]; the last batch repeats its last
     // contact in the lanes left over (their forces are not stored). Lanes are independent, so a
     // contact's result does not depend on its batch (nor on the thread count).
     for (size_t b = 0; b < count; b += size_t(kLanes)) {
+      for (size_t l = b + kPrefetchAhead; l < std::min(count, b + kPrefetchAhead + size_t(kLanes)); ++l)
+        prefetch_history(touch[l].pair);
       const size_t used = std::min(size_t(kLanes), count - b);
       std::array<uint32_t, kLanes> pair, owner, partner;
       for (int l = 0; l < kLanes; ++l) {
@@ -331,6 +345,7 @@ void DemSystem<Dim>::touching_pair_forces(const Model& law, uint32_t first, size
     }
   } else {
     for (size_t e = 0; e < count; ++e) {
+      if (e + kPrefetchAhead < count) prefetch_history(touch[e + kPrefetchAhead].pair);
       const TouchingPair& c = touch[e];
       const uint32_t i = c.owner, j = pairs_.partner[c.pair];
       const BodyState<Dim> bi{P.position[i], P.velocity[i], P.angular_velocity[i], P.radius[i],
