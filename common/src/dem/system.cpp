@@ -197,17 +197,16 @@ void DemSystem<Dim>::rebuild(ThreadPool& pool) {
   counters_.listed_pairs = pairs_.pairs();
 }
 
-// After the lists change: a pair with an active history was touching (any slot but no_contact());
-// the zero slot is the last one.
+// After the lists change: a pair with an active history was touching.
 template <int Dim>
 void DemSystem<Dim>::mark_touching() {
   const size_t pairs = pairs_.pairs();
-  slot_.resize(pairs);
-  for (size_t k = 0; k < pairs; ++k) slot_[k] = pairs_.history[k].active() ? 0 : no_contact();
+  touched_.resize(pairs);
+  for (size_t k = 0; k < pairs; ++k) touched_[k] = pairs_.history[k].active();
   touching_.resize(pairs);
   ended_.resize(pairs);
-  contact_force_.assign(pairs + 1, Vec<Dim>::Zero());
-  contact_arm_.assign(pairs + 1, zero_angular<Dim>());
+  contact_force_.resize(pairs);
+  contact_arm_.resize(pairs);
 }
 
 template <int Dim>
@@ -291,7 +290,7 @@ void DemSystem<Dim>::touching_pair_forces(const Model& law, uint32_t first, size
         const TouchingPair& c = touch[b + std::min(size_t(l), used - 1)];
         pair[size_t(l)] = c.pair;
         owner[size_t(l)] = c.owner;
-        partner[size_t(l)] = pairs_.partner[c.pair];
+        partner[size_t(l)] = c.partner;
       }
       const auto body = [&](const std::array<uint32_t, kLanes>& id) __attribute__((always_inline)) {
         return BodyState<Dim, Lanes>{
@@ -347,7 +346,7 @@ void DemSystem<Dim>::touching_pair_forces(const Model& law, uint32_t first, size
     for (size_t e = 0; e < count; ++e) {
       if (e + kPrefetchAhead < count) prefetch_history(touch[e + kPrefetchAhead].pair);
       const TouchingPair& c = touch[e];
-      const uint32_t i = c.owner, j = pairs_.partner[c.pair];
+      const uint32_t i = c.owner, j = c.partner;
       const BodyState<Dim> bi{P.position[i], P.velocity[i], P.angular_velocity[i], P.radius[i],
                               P.mass[i]};
       const BodyState<Dim> bj{P.position[j], P.velocity[j], P.angular_velocity[j], P.radius[j],
@@ -373,6 +372,7 @@ void DemSystem<Dim>::step_with(const Model& law, ThreadPool& pool) {
   wall_torque_.resize(n);
   const int threads = pool.size();
   thread_contacts_.assign(size_t(threads), 0);
+  thread_first_.assign(size_t(threads), 0);
   thread_wall_contacts_.assign(size_t(threads), 0);
   thread_overlap_.assign(size_t(threads), 0);
   thread_bad_.assign(size_t(threads), -1);
@@ -392,7 +392,6 @@ void DemSystem<Dim>::step_with(const Model& law, ThreadPool& pool) {
     const uint32_t first = pairs_.start[begin];
     TouchingPair* touch = touching_.data() + first;
     uint32_t* ended = ended_.data() + first;  // pairs that separated: their histories end
-    const uint32_t none = no_contact();
     size_t count = 0, ends = 0;
     for (size_t i = begin; i < end; ++i) {
       const Vec<Dim> xi = P.position[i];
@@ -402,10 +401,9 @@ void DemSystem<Dim>::step_with(const Model& law, ThreadPool& pool) {
         const double reach = ri + P.radius[j];
         const double dist2 = squared_norm(Vec<Dim>(P.position[j] - xi));
         const bool now = dist2 < reach * reach;
-        const bool separated = !now & (slot_[k] != none);  // & not &&: no jump
-        // now ? first + count : none, as arithmetic: GCC makes the conditional a jump.
-        slot_[k] = none + uint32_t(now) * (first + uint32_t(count) - none);
-        touch[count] = TouchingPair{k, uint32_t(i), dist2};
+        const bool separated = !now & bool(touched_[k]);  // & not &&: no jump
+        touched_[k] = now;
+        touch[count] = TouchingPair{k, uint32_t(i), j, dist2};
         count += now;
         ended[ends] = k;
         ends += separated;
@@ -439,11 +437,35 @@ void DemSystem<Dim>::step_with(const Model& law, ThreadPool& pool) {
       wall_force_[i] = fw;
       wall_torque_[i] = tw;
     }
+    thread_first_[size_t(t)] = first;
     thread_contacts_[size_t(t)] = count;
     thread_wall_contacts_[size_t(t)] = wall_contacts;
     thread_overlap_[size_t(t)] = worst;
     thread_worst_[size_t(t)] = (long long)worst_particle;
   });
+
+  // Each particle's touching pairs, by a counting sort over the threads' lists in pair order (a
+  // few per particle, against the tens of listed pairs a gather over the lists would visit).
+  contact_start_.assign(n + 1, 0);
+  for (int t = 0; t < threads; ++t) {
+    const TouchingPair* touch = touching_.data() + thread_first_[size_t(t)];
+    for (size_t e = 0; e < thread_contacts_[size_t(t)]; ++e) {
+      ++contact_start_[touch[e].owner + 1];
+      ++contact_start_[touch[e].partner + 1];
+    }
+  }
+  for (size_t i = 0; i < n; ++i) contact_start_[i + 1] += contact_start_[i];
+  contact_entry_.resize(contact_start_[n]);
+  for (int t = 0; t < threads; ++t) {  // fills with contact_start_[i] as the write position of i
+    const uint32_t first = thread_first_[size_t(t)];
+    const TouchingPair* touch = touching_.data() + first;
+    for (uint32_t e = 0; e < thread_contacts_[size_t(t)]; ++e) {
+      contact_entry_[contact_start_[touch[e].owner]++] = 2 * (first + e);
+      contact_entry_[contact_start_[touch[e].partner]++] = 2 * (first + e) + 1;
+    }
+  }
+  for (size_t i = n; i > 0; --i) contact_start_[i] = contact_start_[i - 1];  // back to the starts
+  contact_start_[0] = 0;
 
   timers.add("contact", watch.seconds());
   watch.restart();
@@ -457,14 +479,10 @@ void DemSystem<Dim>::step_with(const Model& law, ThreadPool& pool) {
     for (size_t i = begin; i < end; ++i) {
       Vec<Dim> f = wall_force_[i] + P.external_force[i] + P.mass[i] * g;
       Angular<Dim> arm = zero_angular<Dim>();
-      // Every listed pair, the ones not touching through the zero slot (adding 0 changes no sum).
-      for (uint32_t k = pairs_.start[i]; k < pairs_.start[i + 1]; ++k) {
-        f += contact_force_[slot_[k]];
-        arm += contact_arm_[slot_[k]];
-      }
-      for (uint32_t e = pairs_.incoming_start[i]; e < pairs_.incoming_start[i + 1]; ++e) {
-        const uint32_t c = slot_[pairs_.incoming_pair[e]];
-        f -= contact_force_[c];
+      for (uint32_t e = contact_start_[i]; e < contact_start_[i + 1]; ++e) {
+        const uint32_t c = contact_entry_[e] >> 1;
+        const double sign = 1.0 - 2.0 * double(contact_entry_[e] & 1);  // the partner takes −F
+        f += sign * contact_force_[c];
         arm += contact_arm_[c];
       }
       const Angular<Dim> torque = wall_torque_[i] + P.radius[i] * arm;

@@ -2,8 +2,8 @@
 // difference scheme with global damping (Eq. 2.8–2.12). Each step:
 //   1. per particle i, over its half neighbour list: contact force of each pair (stored per
 //      pair) and its wall contacts;
-//   2. per particle, gather the pair forces it takes part in (no atomics, same order on any
-//      thread count), add gravity and external forces, integrate;
+//   2. per particle, gather the forces of the touching pairs it takes part in (no atomics, same
+//      order on any thread count), add gravity and external forces, integrate;
 //   3. rebuild the neighbour list when a particle or moving wall has moved more than XRES.
 // Results are bit-identical for any thread count, so `cpu` and `cpu-mt` give the same run.
 #pragma once
@@ -104,7 +104,7 @@ class DemSystem {
  private:
   // A listed pair found touching in this step, with its squared distance from the test.
   struct TouchingPair {
-    uint32_t pair, owner;
+    uint32_t pair, owner, partner;
     double dist2;
   };
   template <class Model>
@@ -124,14 +124,15 @@ class DemSystem {
   std::vector<PairMaterial> pair_material_;  // [a * materials + b]
   NeighborList<Dim> pairs_;
   WallList wall_list_;
-  // Per listed pair: where this step's contact arrays hold its force, or no_contact() (a slot
-  // that stays zero) when it does not touch, so the gather adds every listed pair without a jump.
-  std::vector<uint32_t> slot_;
-  uint32_t no_contact() const { return uint32_t(pairs_.pairs()); }
+  std::vector<uint8_t> touched_;             // per listed pair: touching in the last step
   std::vector<TouchingPair> touching_;      // this step's touching pairs, by slot
   std::vector<uint32_t> ended_;             // this step's pairs that separated (same chunking)
-  std::vector<Vec<Dim>> contact_force_;     // by slot: force on the first particle of the pair
-  std::vector<Angular<Dim>> contact_arm_;   // by slot: n × F_t on the first particle
+  // By slot (a touching pair's place in touching_): force and n × F_t on the pair's first particle.
+  std::vector<Vec<Dim>> contact_force_;
+  std::vector<Angular<Dim>> contact_arm_;
+  // This step's touching pairs of each particle (CSR, in pair order): 2 slot + 1 where the
+  // particle is the partner (it takes −F), 2 slot where it is the owner.
+  std::vector<uint32_t> contact_start_, contact_entry_;
   std::vector<Vec<Dim>> wall_force_;
   std::vector<Angular<Dim>> wall_torque_;
   std::vector<Vec<Dim>> reference_position_;  // positions at the last rebuild
@@ -140,6 +141,7 @@ class DemSystem {
   double max_displacement2_ = 0;
   std::vector<double> thread_max_;
   std::vector<size_t> thread_contacts_, thread_wall_contacts_;
+  std::vector<uint32_t> thread_first_;  // first slot of each thread's touching pairs
   std::vector<double> thread_overlap_;
   std::vector<long long> thread_bad_, thread_worst_;
   DemCounters counters_;
