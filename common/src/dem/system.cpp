@@ -373,6 +373,7 @@ void DemSystem<Dim>::step_with(const Model& law, ThreadPool& pool) {
   const int threads = pool.size();
   thread_contacts_.assign(size_t(threads), 0);
   thread_first_.assign(size_t(threads), 0);
+  thread_particle_contacts_.resize(size_t(threads));
   thread_wall_contacts_.assign(size_t(threads), 0);
   thread_overlap_.assign(size_t(threads), 0);
   thread_bad_.assign(size_t(threads), -1);
@@ -439,33 +440,38 @@ void DemSystem<Dim>::step_with(const Model& law, ThreadPool& pool) {
     }
     thread_first_[size_t(t)] = first;
     thread_contacts_[size_t(t)] = count;
+    auto& per_particle = thread_particle_contacts_[size_t(t)];
+    per_particle.assign(n, 0);
+    for (size_t e = 0; e < count; ++e) {
+      ++per_particle[touch[e].owner];
+      ++per_particle[touch[e].partner];
+    }
     thread_wall_contacts_[size_t(t)] = wall_contacts;
     thread_overlap_[size_t(t)] = worst;
     thread_worst_[size_t(t)] = (long long)worst_particle;
   });
 
-  // Each particle's touching pairs, by a counting sort over the threads' lists in pair order (a
-  // few per particle, against the tens of listed pairs a gather over the lists would visit).
-  contact_start_.assign(n + 1, 0);
-  for (int t = 0; t < threads; ++t) {
-    const TouchingPair* touch = touching_.data() + thread_first_[size_t(t)];
-    for (size_t e = 0; e < thread_contacts_[size_t(t)]; ++e) {
-      ++contact_start_[touch[e].owner + 1];
-      ++contact_start_[touch[e].partner + 1];
-    }
+  // Each particle's touching pairs in pair order: a counting sort of the threads' lists (a few
+  // pairs per particle, against the tens of listed pairs a gather over the lists would visit).
+  // The counts of step 1 become each thread's write position for each particle: thread 0's
+  // pairs of a particle first, and the threads' lists are in pair order.
+  contact_start_.resize(n + 1);
+  uint32_t total = 0;
+  for (size_t i = 0; i < n; ++i) {
+    contact_start_[i] = total;
+    for (int t = 0; t < threads; ++t) total += std::exchange(thread_particle_contacts_[size_t(t)][i], total);
   }
-  for (size_t i = 0; i < n; ++i) contact_start_[i + 1] += contact_start_[i];
-  contact_entry_.resize(contact_start_[n]);
-  for (int t = 0; t < threads; ++t) {  // fills with contact_start_[i] as the write position of i
+  contact_start_[n] = total;
+  contact_entry_.resize(total);
+  pool.run([&](int t) {
+    auto& next = thread_particle_contacts_[size_t(t)];
     const uint32_t first = thread_first_[size_t(t)];
     const TouchingPair* touch = touching_.data() + first;
     for (uint32_t e = 0; e < thread_contacts_[size_t(t)]; ++e) {
-      contact_entry_[contact_start_[touch[e].owner]++] = 2 * (first + e);
-      contact_entry_[contact_start_[touch[e].partner]++] = 2 * (first + e) + 1;
+      contact_entry_[next[touch[e].owner]++] = 2 * (first + e);  // the owner takes +F
+      contact_entry_[next[touch[e].partner]++] = 2 * (first + e) + 1;
     }
-  }
-  for (size_t i = n; i > 0; --i) contact_start_[i] = contact_start_[i - 1];  // back to the starts
-  contact_start_[0] = 0;
+  });
 
   timers.add("contact", watch.seconds());
   watch.restart();

@@ -142,6 +142,8 @@ class DemSystem {
   std::vector<double> thread_max_;
   std::vector<size_t> thread_contacts_, thread_wall_contacts_;
   std::vector<uint32_t> thread_first_;  // first slot of each thread's touching pairs
+  // Per thread and particle: its touching pairs in that thread's list, then where they go.
+  std::vector<std::vector<uint32_t>> thread_particle_contacts_;
   std::vector<double> thread_overlap_;
   std::vector<long long> thread_bad_, thread_worst_;
   DemCounters counters_;
