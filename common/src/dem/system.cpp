@@ -394,16 +394,23 @@ void DemSystem<Dim>::step_with(const Model& law, ThreadPool& pool) {
     TouchingPair* touch = touching_.data() + first;
     uint32_t* ended = ended_.data() + first;  // pairs that separated: their histories end
     size_t count = 0, ends = 0;
+    // Raw pointers in locals: a store through the byte flags may alias anything, so with the
+    // vectors' members the compiler reloads every array's address after each store.
+    const Vec<Dim>* x = P.position.data();
+    const double* radius = P.radius.data();
+    const uint32_t* start = pairs_.start.data();
+    const uint32_t* partner = pairs_.partner.data();
+    uint8_t* touched = touched_.data();
     for (size_t i = begin; i < end; ++i) {
-      const Vec<Dim> xi = P.position[i];
-      const double ri = P.radius[i];
-      for (uint32_t k = pairs_.start[i]; k < pairs_.start[i + 1]; ++k) {
-        const uint32_t j = pairs_.partner[k];
-        const double reach = ri + P.radius[j];
-        const double dist2 = squared_norm(Vec<Dim>(P.position[j] - xi));
+      const Vec<Dim> xi = x[i];
+      const double ri = radius[i];
+      for (uint32_t k = start[i]; k < start[i + 1]; ++k) {
+        const uint32_t j = partner[k];
+        const double reach = ri + radius[j];
+        const double dist2 = squared_norm(Vec<Dim>(x[j] - xi));
         const bool now = dist2 < reach * reach;
-        const bool separated = !now & bool(touched_[k]);  // & not &&: no jump
-        touched_[k] = now;
+        const bool separated = !now & bool(touched[k]);  // & not &&: no jump
+        touched[k] = now;
         touch[count] = TouchingPair{k, uint32_t(i), j, dist2};
         count += now;
         ended[ends] = k;
