@@ -1139,12 +1139,6 @@ void GpuDem<Dim>::download_contacts(dem::DemSystem<Dim>& into) const {
     }
     list.start[i + 1] = uint32_t(list.partner.size());
   }
-  list.incoming_start.assign(n + 1, 0);
-  for (uint32_t j : list.partner) ++list.incoming_start[j + 1];
-  for (uint32_t i = 0; i < n; ++i) list.incoming_start[i + 1] += list.incoming_start[i];
-  list.incoming_pair.resize(list.partner.size());
-  std::vector<uint32_t> fill(list.incoming_start.begin(), list.incoming_start.end() - 1);
-  for (size_t k = 0; k < list.partner.size(); ++k) list.incoming_pair[fill[list.partner[k]]++] = uint32_t(k);
 
   const std::vector<int32_t> slots = I.wall_slot.download(size_t(n) * kMaxWallSlots);
   const std::vector<ContactHistory<Dim>> wall_h = I.wall_history.download(size_t(n) * kMaxWallSlots);

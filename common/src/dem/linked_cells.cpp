@@ -124,15 +124,6 @@ void LinkedCells<Dim>::rebuild(const std::vector<Vec<Dim>>& position,
       }
     }
   });
-  // Transposed index: for each particle, the pairs in which it is the partner.
-  next.incoming_start.assign(n + 1, 0);
-  for (uint32_t j : next.partner) ++next.incoming_start[j + 1];
-  for (size_t i = 0; i < n; ++i) next.incoming_start[i + 1] += next.incoming_start[i];
-  next.incoming_pair.resize(next.partner.size());
-  {
-    std::vector<uint32_t> fill(next.incoming_start.begin(), next.incoming_start.end() - 1);
-    for (size_t k = 0; k < next.partner.size(); ++k) next.incoming_pair[fill[next.partner[k]]++] = uint32_t(k);
-  }
   list = std::move(next);
 }
 

@@ -248,9 +248,7 @@ PFDEM_HD Angular<Dim, Lanes> angular_lanes_of(const F& f) {  // f(l) returns an 
     return vec_lanes_of<3>(f);
   }
 }
-}  // namespace
 
-namespace {
 constexpr size_t kPrefetchAhead = 8;  // contacts
 }  // namespace
 
@@ -596,8 +594,8 @@ DemEnergy DemSystem<Dim>::energy() const {
 }
 
 namespace {
-// Checkpoints from 2026-12-16 on start with this tag, then the particle ids after the types;
-// earlier ones start with the time. The tag read as a double is a NaN, which no saved time is,
+// Checkpoints from 2026-12-16 on start with this tag and hold the particle ids after the types
+// (and no transposed pair index); earlier ones start with the time. The tag read as a double is a NaN, which no saved time is,
 // so an old checkpoint is never mistaken for a new one.
 constexpr uint64_t kStateWithIds = 0x7ff8'0000'5046'0002;
 }  // namespace
@@ -623,8 +621,6 @@ void DemSystem<Dim>::save(CheckpointWriter& out) const {
   out.put_vector(pairs_.start);
   out.put_vector(pairs_.partner);
   out.put_vector(pairs_.history);
-  out.put_vector(pairs_.incoming_start);
-  out.put_vector(pairs_.incoming_pair);
   out.put_vector(wall_list_.start);
   out.put_vector(wall_list_.wall);
   out.put_vector(wall_list_.history);
@@ -661,8 +657,10 @@ void DemSystem<Dim>::load(CheckpointReader& in) {
   pairs_.start = in.get_vector<uint32_t>();
   pairs_.partner = in.get_vector<uint32_t>();
   pairs_.history = in.get_vector<ContactHistory<Dim>>();
-  pairs_.incoming_start = in.get_vector<uint32_t>();
-  pairs_.incoming_pair = in.get_vector<uint32_t>();
+  if (!with_ids) {  // the transposed pair index of the old gather
+    in.get_vector<uint32_t>();
+    in.get_vector<uint32_t>();
+  }
   wall_list_.start = in.get_vector<uint32_t>();
   wall_list_.wall = in.get_vector<uint32_t>();
   wall_list_.history = in.get_vector<ContactHistory<Dim>>();

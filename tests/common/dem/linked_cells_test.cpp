@@ -58,14 +58,6 @@ void check_random_set(size_t n, double box, int threads) {
     for (size_t i = 0; i < n; ++i)
       for (int d = 0; d < Dim; ++d) x[i][d] += rng.uniform(-0.4, 0.4) * xres;
   }
-  // The transposed index lists every pair exactly once under its partner.
-  size_t incoming = 0;
-  for (size_t j = 0; j < n; ++j)
-    for (uint32_t e = list.incoming_start[j]; e < list.incoming_start[j + 1]; ++e) {
-      EXPECT_EQ(list.partner[list.incoming_pair[e]], j);
-      ++incoming;
-    }
-  EXPECT_EQ(incoming, list.pairs());
   std::printf("%dD, %zu particles, box %.1e m, %d threads: %d rebuilds, %zu pairs listed, %zu "
               "touching-pair checks\n", Dim, n, box, threads, rebuilds, list.pairs(), touching_checked);
   EXPECT_GT(rebuilds, 2);

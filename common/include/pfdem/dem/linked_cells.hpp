@@ -17,15 +17,12 @@
 namespace pfdem::dem {
 
 // Half neighbour list in CSR form: for particle i, partners j > i in ascending order at
-// [start[i], start[i+1]); `incoming` lists, for each j, the pair indices where it is the partner
-// (so forces can be gathered per particle without atomics).
+// [start[i], start[i+1]), each with its contact history.
 template <int Dim>
 struct NeighborList {
   std::vector<uint32_t> start{0};
   std::vector<uint32_t> partner;
   std::vector<ContactHistory<Dim>> history;
-  std::vector<uint32_t> incoming_start{0};
-  std::vector<uint32_t> incoming_pair;
   size_t pairs() const { return partner.size(); }
 };
 
