@@ -594,10 +594,27 @@ DemEnergy DemSystem<Dim>::energy() const {
 }
 
 namespace {
-// Checkpoints from 2026-12-16 on start with this tag and hold the particle ids after the types
-// (and no transposed pair index); earlier ones start with the time. The tag read as a double is a NaN, which no saved time is,
+// Checkpoints from 2026-12-16 on start with this tag, hold the particle ids after the types, the
+// histories member by member and no transposed pair index; earlier ones start with the time. The tag read as a double is a NaN, which no saved time is,
 // so an old checkpoint is never mistaken for a new one.
 constexpr uint64_t kStateWithIds = 0x7ff8'0000'5046'0002;
+
+// Histories are stored member by member: in 2D the struct ends in 8 padding bytes (Vec2 is
+// 16-byte aligned) whose contents a copy need not keep, and a checkpoint must not depend on them
+// (a restarted run compares byte for byte with the uninterrupted one).
+template <int Dim>
+void put_histories(CheckpointWriter& out, const std::vector<ContactHistory<Dim>>& histories) {
+  out.put<uint64_t>(histories.size());
+  for (const auto& h : histories) for_each_member([&](const auto& value) { out.put(value); }, h);
+}
+template <int Dim>
+std::vector<ContactHistory<Dim>> get_histories(CheckpointReader& in, bool member_by_member) {
+  if (!member_by_member) return in.get_vector<ContactHistory<Dim>>();  // before 2026-12-16
+  std::vector<ContactHistory<Dim>> histories(in.get<uint64_t>());
+  for (auto& h : histories)
+    for_each_member([&](auto& value) { value = in.get<std::remove_cvref_t<decltype(value)>>(); }, h);
+  return histories;
+}
 }  // namespace
 
 template <int Dim>
@@ -620,10 +637,10 @@ void DemSystem<Dim>::save(CheckpointWriter& out) const {
   out.put_vector(P.id);
   out.put_vector(pairs_.start);
   out.put_vector(pairs_.partner);
-  out.put_vector(pairs_.history);
+  put_histories(out, pairs_.history);
   out.put_vector(wall_list_.start);
   out.put_vector(wall_list_.wall);
-  out.put_vector(wall_list_.history);
+  put_histories(out, wall_list_.history);
   out.put_vector(reference_position_);
   out.put_vector(reference_wall_shift_);
   out.put(max_displacement2_);
@@ -656,14 +673,14 @@ void DemSystem<Dim>::load(CheckpointReader& in) {
   }
   pairs_.start = in.get_vector<uint32_t>();
   pairs_.partner = in.get_vector<uint32_t>();
-  pairs_.history = in.get_vector<ContactHistory<Dim>>();
+  pairs_.history = get_histories<Dim>(in, with_ids);
   if (!with_ids) {  // the transposed pair index of the old gather
     in.get_vector<uint32_t>();
     in.get_vector<uint32_t>();
   }
   wall_list_.start = in.get_vector<uint32_t>();
   wall_list_.wall = in.get_vector<uint32_t>();
-  wall_list_.history = in.get_vector<ContactHistory<Dim>>();
+  wall_list_.history = get_histories<Dim>(in, with_ids);
   reference_position_ = in.get_vector<Vec<Dim>>();
   reference_wall_shift_ = in.get_vector<Vec<Dim>>();
   max_displacement2_ = in.get<double>();

@@ -23,7 +23,7 @@ struct ContactHistory {
   T reversal_force = 0;        // T*
   T rereversal_force = 0;      // T**
   T axis_sign = 1;             // direction of the last virgin loading along axis
-  Branch branch = 0;           // 0 loading, 1 unloading, 2 reloading (64-bit: no padding bytes in checkpoints)
+  Branch branch = 0;           // 0 loading, 1 unloading, 2 reloading (64-bit: no padding in 3D)
   T normal_force_prev = 0;     // N of the previous step (ΔN)
   // Thornton–Ning plastic history.
   T max_overlap = 0;
