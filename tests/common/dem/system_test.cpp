@@ -1,6 +1,7 @@
 // Whole-system checks: an elastic frictionless box conserves energy; a run stopped at step k and
 // restarted from its checkpoint is bit-identical to the uninterrupted run; results do not depend
-// on the thread count; bad set-ups are rejected.
+// on the thread count; storing the particles in spatial order changes only round-off; bad
+// set-ups are rejected.
 #include "pfdem/dem/system.hpp"
 
 #include <gtest/gtest.h>
@@ -135,11 +136,11 @@ TEST(DemSystem, ThreadCountDoesNotChangeResults) {
 // the rebuilds, so a lost or unmirrored tangential history would show at the 1e-3 level.
 template <int Dim>
 void check_sorting(int per_side) {
-  // Walls at the lattice's outer surfaces, pressed as hard as the particles are on each other.
-  const double r = 1e-4, spacing = 0.998 * 2 * r, side = (per_side - 1) * spacing + 2 * spacing;
+  const double r = 1e-4, spacing = 0.998 * 2 * r, side = (per_side + 1) * spacing;
   // XRES of 1e-8 m: the vibrating lattice triggers rebuilds.
   auto creation_order = testing::empty_system<Dim>(Vec<Dim>::Zero(), Vec<Dim>::Constant(side), 0, 1e-8);
   creation_order.materials = {testing::glass_like(8.7e9, 0.3, 0.3)};
+  // Walls at the lattice's outer surfaces, pressed as hard as the particles are on each other.
   creation_order.walls = make_box<Dim>("box", Vec<Dim>::Constant(spacing - 0.998 * r),
                                        Vec<Dim>::Constant(per_side * spacing + 0.998 * r), 0);
   std::vector<Vec<Dim>> sites;
@@ -169,10 +170,11 @@ void check_sorting(int per_side) {
   creation_order.advance(1000, pool);  // contacts with tangential histories
   auto sorted = creation_order;
   sorted.settings.sort_at_rebuild = true;  // from its next rebuild on
+  const long long rebuilds_before = sorted.counters().rebuilds;
   creation_order.advance(3000, pool);
   sorted.advance(3000, pool);
   const size_t n = sites.size();
-  ASSERT_GT(sorted.counters().rebuilds, 2) << "too few rebuilds to test the renumbering";
+  ASSERT_GT(sorted.counters().rebuilds, rebuilds_before + 2) << "too few rebuilds to test the renumbering";
   ASSERT_GT(sorted.counters().contacts, n);
   EXPECT_EQ(sorted.counters().contacts, creation_order.counters().contacts);
   size_t moved = 0;
