@@ -368,6 +368,8 @@ void DemSystem<Dim>::step_with(const Model& law, ThreadPool& pool) {
   const size_t nm = materials.size();
   wall_force_.resize(n);
   wall_torque_.resize(n);
+  own_first_.resize(n);
+  own_end_.resize(n);
   const int threads = pool.size();
   thread_contacts_.assign(size_t(threads), 0);
   thread_first_.assign(size_t(threads), 0);
@@ -402,6 +404,7 @@ void DemSystem<Dim>::step_with(const Model& law, ThreadPool& pool) {
     for (size_t i = begin; i < end; ++i) {
       const Vec<Dim> xi = x[i];
       const double ri = radius[i];
+      own_first_[i] = first + uint32_t(count);
       for (uint32_t k = start[i]; k < start[i + 1]; ++k) {
         const uint32_t j = partner[k];
         const double reach = ri + radius[j];
@@ -414,6 +417,7 @@ void DemSystem<Dim>::step_with(const Model& law, ThreadPool& pool) {
         ended[ends] = k;
         ends += separated;
       }
+      own_end_[i] = first + uint32_t(count);
     }
     for (size_t e = 0; e < ends; ++e) pairs_.history[ended[e]] = ContactHistory<Dim>{};
     double worst = 0;
@@ -447,35 +451,29 @@ void DemSystem<Dim>::step_with(const Model& law, ThreadPool& pool) {
     thread_contacts_[size_t(t)] = count;
     auto& per_particle = thread_particle_contacts_[size_t(t)];
     per_particle.assign(n, 0);
-    for (size_t e = 0; e < count; ++e) {
-      ++per_particle[touch[e].owner];
-      ++per_particle[touch[e].partner];
-    }
+    for (size_t e = 0; e < count; ++e) ++per_particle[touch[e].partner];
     thread_wall_contacts_[size_t(t)] = wall_contacts;
     thread_overlap_[size_t(t)] = worst;
     thread_worst_[size_t(t)] = (long long)worst_particle;
   });
 
-  // Each particle's touching pairs in pair order: a counting sort of the threads' lists (a few
-  // pairs per particle, against the tens of listed pairs a gather over the lists would visit).
+  // The pairs where each particle is the partner, in pair order: a counting sort of the threads'
+  // lists (a few per particle, against the listed pairs a gather over the lists would visit).
   // The counts of step 1 become each thread's write position for each particle: thread 0's
   // pairs of a particle first, and the threads' lists are in pair order.
-  contact_start_.resize(n + 1);
+  incoming_start_.resize(n + 1);
   uint32_t total = 0;
   for (size_t i = 0; i < n; ++i) {
-    contact_start_[i] = total;
+    incoming_start_[i] = total;
     for (int t = 0; t < threads; ++t) total += std::exchange(thread_particle_contacts_[size_t(t)][i], total);
   }
-  contact_start_[n] = total;
-  contact_entry_.resize(total);
+  incoming_start_[n] = total;
+  incoming_slot_.resize(total);
   pool.run([&](int t) {
     auto& next = thread_particle_contacts_[size_t(t)];
     const uint32_t first = thread_first_[size_t(t)];
     const TouchingPair* touch = touching_.data() + first;
-    for (uint32_t e = 0; e < thread_contacts_[size_t(t)]; ++e) {
-      contact_entry_[next[touch[e].owner]++] = 2 * (first + e);  // the owner takes +F
-      contact_entry_[next[touch[e].partner]++] = 2 * (first + e) + 1;
-    }
+    for (uint32_t e = 0; e < thread_contacts_[size_t(t)]; ++e) incoming_slot_[next[touch[e].partner]++] = first + e;
   });
 
   timers.add("contact", watch.seconds());
@@ -490,10 +488,13 @@ void DemSystem<Dim>::step_with(const Model& law, ThreadPool& pool) {
     for (size_t i = begin; i < end; ++i) {
       Vec<Dim> f = wall_force_[i] + P.external_force[i] + P.mass[i] * g;
       Angular<Dim> arm = zero_angular<Dim>();
-      for (uint32_t e = contact_start_[i]; e < contact_start_[i + 1]; ++e) {
-        const uint32_t c = contact_entry_[e] >> 1;
-        const double sign = 1.0 - 2.0 * double(contact_entry_[e] & 1);  // the partner takes −F
-        f += sign * contact_force_[c];
+      for (uint32_t c = own_first_[i]; c < own_end_[i]; ++c) {
+        f += contact_force_[c];
+        arm += contact_arm_[c];
+      }
+      for (uint32_t e = incoming_start_[i]; e < incoming_start_[i + 1]; ++e) {
+        const uint32_t c = incoming_slot_[e];
+        f -= contact_force_[c];  // the partner takes −F
         arm += contact_arm_[c];
       }
       const Angular<Dim> torque = wall_torque_[i] + P.radius[i] * arm;

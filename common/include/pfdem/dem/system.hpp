@@ -130,9 +130,11 @@ class DemSystem {
   // By slot (a touching pair's place in touching_): force and n × F_t on the pair's first particle.
   std::vector<Vec<Dim>> contact_force_;
   std::vector<Angular<Dim>> contact_arm_;
-  // This step's touching pairs of each particle (CSR, in pair order): 2 slot + 1 where the
-  // particle is the partner (it takes −F), 2 slot where it is the owner.
-  std::vector<uint32_t> contact_start_, contact_entry_;
+  // This step's touching pairs of each particle: as owner, the slots [own_first_, own_end_)
+  // (its pairs are contiguous in touching_); as partner, the slots incoming_slot_[e] for e in
+  // [incoming_start_[i], incoming_start_[i + 1]), in pair order. The gather adds the first and
+  // subtracts the second in this order, the order of the GPU's gather.
+  std::vector<uint32_t> own_first_, own_end_, incoming_start_, incoming_slot_;
   std::vector<Vec<Dim>> wall_force_;
   std::vector<Angular<Dim>> wall_torque_;
   std::vector<Vec<Dim>> reference_position_;  // positions at the last rebuild
@@ -142,7 +144,8 @@ class DemSystem {
   std::vector<double> thread_max_;
   std::vector<size_t> thread_contacts_, thread_wall_contacts_;
   std::vector<uint32_t> thread_first_;  // first slot of each thread's touching pairs
-  // Per thread and particle: its touching pairs in that thread's list, then where they go.
+  // Per thread and particle: the pairs of that thread's list where the particle is the partner,
+  // then where they go in incoming_slot_.
   std::vector<std::vector<uint32_t>> thread_particle_contacts_;
   std::vector<double> thread_overlap_;
   std::vector<long long> thread_bad_, thread_worst_;
