@@ -135,7 +135,7 @@ class DieFillingRun {
     const bool append = options_.restart.has_value();
     if (append)
       for (const char* f : {"die_fill.csv", "history.csv", "snapshots.csv"})
-        io::keep_rows_until(folder_.series(f), case_.system.time_s + 1e-12);
+        io::keep_rows_until(folder_.series(f), case_.system.time_s);
     die_fill_ = io::CsvWriter(folder_.series("die_fill.csv"), columns, append);
     history_ = io::CsvWriter(folder_.series("history.csv"),
                              {"t_s", "step", "kinetic_energy_J", "contacts", "wall_contacts",

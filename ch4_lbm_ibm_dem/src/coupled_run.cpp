@@ -176,7 +176,7 @@ class CoupledRun {
     const double t = solver_.time_s();
     if (append)
       for (const char* f : {"particles.csv", "summary.csv", "snapshots.csv"})
-        io::keep_rows_until(folder_.series(f), t + 1e-12);
+        io::keep_rows_until(folder_.series(f), t);
     particles_csv_ = io::CsvWriter(folder_.series("particles.csv"),
                                    {"t_s", "id", "x_m", "y_m", "u_m_s", "v_m_s", "omega_rad_s", "fx_N", "fy_N"},
                                    append);

@@ -153,7 +153,7 @@ class CoupledRun {
     const double t = solver_.time_s();
     if (append)
       for (const char* f : {"particles.csv", "summary.csv", "snapshots.csv", "bottom_map.csv"})
-        io::keep_rows_until(folder_.series(f), t + 1e-12);
+        io::keep_rows_until(folder_.series(f), t);
     std::vector<std::string> cols = dim == 3 ? std::vector<std::string>{"t_s", "id", "x_m", "y_m", "z_m", "u_m_s", "v_m_s", "w_m_s"}
                                              : std::vector<std::string>{"t_s", "id", "x_m", "y_m", "u_m_s", "v_m_s"};
     particles_csv_ = io::CsvWriter(folder_.series("particles.csv"), cols, append);

@@ -114,10 +114,13 @@ void CsvWriter::row_text(const std::vector<std::string>& values) {
 void keep_rows_until(const std::filesystem::path& file, double t) {
   std::ifstream in(file);
   if (!in) return;
+  // Compared as written: a row stamped at the checkpoint's own time t may print above t (ten
+  // significant digits round up by up to 5e-11 relative) and must stay.
+  const double limit = parse(number(t));
   std::string line, kept;
   bool header = true;
   while (std::getline(in, line)) {
-    if (header || parse(split(line).front()) <= t) kept += line + "\n";
+    if (header || parse(split(line).front()) <= limit) kept += line + "\n";
     header = false;
   }
   in.close();

@@ -1,4 +1,4 @@
-// CSV series and validation.csv (DESIGN §3): round trip, statuses, quoting, NaN.
+// CSV series and validation.csv (DESIGN §3): round trip, restart trimming, statuses, quoting, NaN.
 #include "pfdem/io/table.hpp"
 
 #include <gtest/gtest.h>
@@ -50,6 +50,25 @@ TEST(Table, CsvAppendOnRestartWritesNoSecondHeader) {
   std::printf("after append: %zu rows\n", data.rows.size());
   EXPECT_EQ(data.rows.size(), 2u);
   EXPECT_EQ(data.column("x_m"), (std::vector<double>{1, 2}));
+}
+
+TEST(Table, RestartKeepsTheRowAtTheCheckpointTime) {
+  // A die2d_6000 leg ended at t ≈ 0.03820000259…: its snapshot row printed as 0.0382000026,
+  // above t, and the restarted leg dropped it from snapshots.csv (plot.py then lost the figure).
+  ScratchDir dir;
+  const auto file = dir / "snapshots.csv";
+  const double t = 0.0382000025957;
+  {
+    pfdem::io::CsvWriter csv(file, {"t_s", "index"});
+    csv.row({0.01, 0});
+    csv.row({t, 1});
+    csv.row({t + 7.62834e-9, 2});  // the next step: written after the checkpoint
+  }
+  const double printed = pfdem::io::read_csv(file).column("t_s")[1];
+  std::printf("t = %.17g is written as %.17g\n", t, printed);
+  EXPECT_GT(printed, t) << "the case this test is about: the written time rounds up";
+  pfdem::io::keep_rows_until(file, t);
+  EXPECT_EQ(pfdem::io::read_csv(file).column("index"), (std::vector<double>{0, 1}));
 }
 
 TEST(Table, ValidationStatusesAndFileFormat) {

@@ -27,8 +27,9 @@ class CsvWriter {
   size_t columns_ = 0;
 };
 
-// Restart support: drops the rows of a series whose first column (time) exceeds `t` — rows
-// written after the checkpoint the run continues from. No-op when the file does not exist.
+// Restart support: drops the rows of a series whose first column (time) exceeds `t` as the
+// series writes it — rows written after the checkpoint the run continues from; a row at t itself
+// stays. No-op when the file does not exist.
 void keep_rows_until(const std::filesystem::path& file, double t);
 
 // Reads a CSV written by CsvWriter: header names and numeric rows (non-numeric cells → NaN).
