@@ -1,13 +1,6 @@
-// GCC 12's AVX-512 intrinsics, which std::experimental::simd uses on AVX-512 hosts, raise a
-// false -Wmaybe-uninitialized (gone in GCC 13); silenced before every include, because it is
-// issued inside the intrinsics header.
-#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ < 13
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
 #include "pfdem/dem/system.hpp"
 
 #include <algorithm>
-#include <array>
 #include <bit>
 #include <cmath>
 #include <numeric>
@@ -16,7 +9,6 @@
 #include <utility>
 
 #include "pfdem/core/errors.hpp"
-#include "pfdem/core/lanes.hpp"
 #include "pfdem/core/log.hpp"
 #include "pfdem/core/units.hpp"
 
@@ -231,135 +223,6 @@ bool DemSystem<Dim>::needs_rebuild() const {
   return false;
 }
 
-namespace {
-// Contact laws written for SIMD lanes as well as for double (Hertz, Mindlin–Deresiewicz).
-template <class Model, int Dim>
-concept LaneLaw = requires(const Model& law, const ContactPairOf<Lanes>& c, const Lanes& x,
-                           const Vec<Dim, Lanes>& v, ContactHistory<Dim, Lanes>& h) {
-  law.normal.force(c, x, x, h);
-  law.tangential.update(c, x, x, v, v, h);
-};
-
-template <int Dim, class F>
-PFDEM_HD Angular<Dim, Lanes> angular_lanes_of(const F& f) {  // f(l) returns an Angular<Dim>
-  if constexpr (Dim == 2) {
-    return lanes_of(f);
-  } else {
-    return vec_lanes_of<3>(f);
-  }
-}
-
-constexpr size_t kPrefetchAhead = 8;  // contacts
-}  // namespace
-
-template <int Dim>
-template <class Model>
-void DemSystem<Dim>::touching_pair_forces(const Model& law, uint32_t first, size_t count,
-                                          double& worst, size_t& worst_particle) {
-  const TouchingPair* touch = touching_.data() + first;
-  const auto& P = particles;
-  const size_t nm = materials.size();
-  const double dt = settings.time_step_s;
-  const auto note_overlap = [&](double overlap, uint32_t i, uint32_t j) {
-    const double r_min = std::min(P.radius[i], P.radius[j]);
-    if (overlap > worst * r_min) {  // the ratio is divided out only when larger
-      worst = overlap / r_min;
-      worst_particle = i;
-    }
-  };
-  // The histories are read in pair order but far apart (one listed pair in five to fifteen
-  // touches, 104 bytes each, megabytes in all): fetched a few contacts ahead, their memory
-  // latency overlaps the work on the contacts before.
-  const auto prefetch_history = [&](uint32_t pair) {
-    const auto* bytes = reinterpret_cast<const char*>(&pairs_.history[pair]);
-    __builtin_prefetch(bytes, 1);
-    __builtin_prefetch(bytes + sizeof(ContactHistory<Dim>) - 1, 1);
-  };
-  if constexpr (LaneLaw<Model, Dim>) {
-    // kLanes contacts at a time, lane l holding touch[b + l]; the last batch repeats its last
-    // contact in the lanes left over (their forces are not stored). Lanes are independent, so a
-    // contact's result does not depend on its batch (nor on the thread count).
-    for (size_t b = 0; b < count; b += size_t(kLanes)) {
-      for (size_t l = b + kPrefetchAhead; l < std::min(count, b + kPrefetchAhead + size_t(kLanes)); ++l)
-        prefetch_history(touch[l].pair);
-      const size_t used = std::min(size_t(kLanes), count - b);
-      std::array<uint32_t, kLanes> pair, owner, partner;
-      for (int l = 0; l < kLanes; ++l) {
-        const TouchingPair& c = touch[b + std::min(size_t(l), used - 1)];
-        pair[size_t(l)] = c.pair;
-        owner[size_t(l)] = c.owner;
-        partner[size_t(l)] = c.partner;
-      }
-      const auto body = [&](const std::array<uint32_t, kLanes>& id) __attribute__((always_inline)) {
-        return BodyState<Dim, Lanes>{
-            vec_lanes_of<Dim>([&](int l) -> const auto& { return P.position[id[l]]; }),
-            vec_lanes_of<Dim>([&](int l) -> const auto& { return P.velocity[id[l]]; }),
-            angular_lanes_of<Dim>([&](int l) -> const auto& { return P.angular_velocity[id[l]]; }),
-            lanes_of([&](int l) { return P.radius[id[l]]; }),
-            lanes_of([&](int l) { return P.mass[id[l]]; })};
-      };
-      const auto material = [&](int l) -> const PairMaterial& {  // one material: no look-up
-        return nm == 1 ? pair_material_[0]
-                       : pair_material_[size_t(P.material[owner[l]]) * nm +
-                                        size_t(P.material[partner[l]])];
-      };
-      PairMaterialOf<Lanes> pm;
-      pm.young_eff = lanes_of([&](int l) { return material(l).young_eff; });
-      pm.shear_eff = lanes_of([&](int l) { return material(l).shear_eff; });
-      pm.friction = lanes_of([&](int l) { return material(l).friction; });
-      pm.yield_pressure = lanes_of([&](int l) { return material(l).yield_pressure; });
-      pm.normal_stiffness = lanes_of([&](int l) { return material(l).normal_stiffness; });
-      pm.restitution = lanes_of([&](int l) { return material(l).restitution; });
-      ContactHistory<Dim, Lanes> h;
-      ContactResult<Dim, Lanes> r;
-      // The histories in and out of the lanes; the spare lanes of the last batch compute and
-      // store exactly what the lane they copy does, so they are stored too (no test per lane).
-      const auto each_history = [&](const auto& f) {
-        [&]<size_t... L>(std::index_sequence<L...>) {
-          for_each_member(f, h, pairs_.history[pair[L]]...);
-        }(std::make_index_sequence<kLanes>());
-      };
-      each_history([](auto& lanes, const auto&... one) {
-        const std::array<double, kLanes> values{double(one)...};
-        lanes = lanes_of([&](int l) { return values[size_t(l)]; });
-      });
-      const Lanes dist2 = lanes_of([&](int l) { return touch[b + std::min(size_t(l), used - 1)].dist2; });
-      touching_particle_contact(law, pm, body(owner), body(partner), dist2, Lanes(dt), h, r);
-      each_history([](const auto& lanes, auto&... one) {
-        int l = 0;
-        ((one = std::remove_reference_t<decltype(one)>(lanes[l++])), ...);
-      });
-      for (int l = 0; l < int(used); ++l) {
-        const size_t slot = first + b + size_t(l);
-        for (int d = 0; d < Dim; ++d) contact_force_[slot][d] = r.force_on_1[d][l];
-        if constexpr (Dim == 2) {
-          contact_arm_[slot] = r.arm[l];
-        } else {
-          for (int d = 0; d < 3; ++d) contact_arm_[slot][d] = r.arm[d][l];
-        }
-        note_overlap(r.overlap[l], owner[l], partner[l]);
-      }
-    }
-  } else {
-    for (size_t e = 0; e < count; ++e) {
-      if (e + kPrefetchAhead < count) prefetch_history(touch[e + kPrefetchAhead].pair);
-      const TouchingPair& c = touch[e];
-      const uint32_t i = c.owner, j = c.partner;
-      const BodyState<Dim> bi{P.position[i], P.velocity[i], P.angular_velocity[i], P.radius[i],
-                              P.mass[i]};
-      const BodyState<Dim> bj{P.position[j], P.velocity[j], P.angular_velocity[j], P.radius[j],
-                              P.mass[j]};
-      ContactResult<Dim> r;
-      touching_particle_contact(law,
-                                pair_material_[size_t(P.material[i]) * nm + size_t(P.material[j])],
-                                bi, bj, c.dist2, dt, pairs_.history[c.pair], r);
-      contact_force_[first + e] = r.force_on_1;
-      contact_arm_[first + e] = r.arm;
-      note_overlap(r.overlap, i, j);
-    }
-  }
-}
-
 template <int Dim>
 template <class Model>
 void DemSystem<Dim>::step_with(const Model& law, ThreadPool& pool) {
@@ -374,6 +237,12 @@ void DemSystem<Dim>::step_with(const Model& law, ThreadPool& pool) {
   thread_contacts_.assign(size_t(threads), 0);
   thread_first_.assign(size_t(threads), 0);
   thread_particle_contacts_.resize(size_t(threads));
+  // A chunk that step 1 does not run (fewer particles than threads) stays empty.
+  thread_begin_.assign(size_t(threads) + 1, uint32_t(n));
+  thread_partners_lo_.assign(size_t(threads), 0);
+  thread_partners_hi_.assign(size_t(threads), 0);
+  thread_incoming_.assign(size_t(threads) + 1, 0);
+  incoming_start_.resize(n + 1);
   thread_wall_contacts_.assign(size_t(threads), 0);
   thread_overlap_.assign(size_t(threads), 0);
   thread_bad_.assign(size_t(threads), -1);
@@ -449,9 +318,22 @@ void DemSystem<Dim>::step_with(const Model& law, ThreadPool& pool) {
     }
     thread_first_[size_t(t)] = first;
     thread_contacts_[size_t(t)] = count;
+    thread_begin_[size_t(t)] = uint32_t(begin);
+    // The chunk's partners per particle, counted (and zeroed) only over the range they fall in:
+    // in spatial order that is the chunk and a little beyond, so the other thread, which reads
+    // the counts of its own particles, does not pull this thread's whole array across.
+    uint32_t lo = uint32_t(n), hi = 0;
+    for (size_t e = 0; e < count; ++e) {
+      const uint32_t j = touch[e].partner;
+      lo = j < lo ? j : lo;
+      hi = j >= hi ? j + 1 : hi;
+    }
     auto& per_particle = thread_particle_contacts_[size_t(t)];
-    per_particle.assign(n, 0);
+    per_particle.resize(n);
+    if (lo < hi) std::fill(per_particle.begin() + lo, per_particle.begin() + hi, 0u);
     for (size_t e = 0; e < count; ++e) ++per_particle[touch[e].partner];
+    thread_partners_lo_[size_t(t)] = lo;
+    thread_partners_hi_[size_t(t)] = std::max(lo, hi);
     thread_wall_contacts_[size_t(t)] = wall_contacts;
     thread_overlap_[size_t(t)] = worst;
     thread_worst_[size_t(t)] = (long long)worst_particle;
@@ -459,21 +341,39 @@ void DemSystem<Dim>::step_with(const Model& law, ThreadPool& pool) {
 
   // The pairs where each particle is the partner, in pair order: a counting sort of the threads'
   // lists (a few per particle, against the listed pairs a gather over the lists would visit).
-  // The counts of step 1 become each thread's write position for each particle: thread 0's
-  // pairs of a particle first, and the threads' lists are in pair order.
-  incoming_start_.resize(n + 1);
-  uint32_t total = 0;
-  for (size_t i = 0; i < n; ++i) {
-    incoming_start_[i] = total;
-    for (int t = 0; t < threads; ++t) total += std::exchange(thread_particle_contacts_[size_t(t)][i], total);
-  }
-  incoming_start_[n] = total;
-  incoming_slot_.resize(total);
+  // Each thread turns the counts of its own chunk's particles into write positions, relative to
+  // the chunk: thread 0's pairs of a particle first, and the threads' lists are in pair order;
+  // the chunks' totals, summed, place the chunks; then each thread files its own pairs. (A serial
+  // pass over all particles was a sixth of a two-thread die2d_6000 step, waiting on the cache
+  // lines the other core had written.)
+  const auto& partners_lo = thread_partners_lo_;
+  const auto& partners_hi = thread_partners_hi_;
   pool.run([&](int t) {
+    uint32_t sum = 0;
+    for (uint32_t i = thread_begin_[size_t(t)]; i < thread_begin_[size_t(t) + 1]; ++i) {
+      incoming_start_[i] = sum;  // relative to the chunk until its place is known
+      for (int u = 0; u < threads; ++u)
+        if (i >= partners_lo[size_t(u)] && i < partners_hi[size_t(u)])
+          sum += std::exchange(thread_particle_contacts_[size_t(u)][i], sum);
+    }
+    thread_incoming_[size_t(t) + 1] = sum;
+  });
+  for (int t = 0; t < threads; ++t) thread_incoming_[size_t(t) + 1] += thread_incoming_[size_t(t)];
+  incoming_start_[n] = thread_incoming_[size_t(threads)];
+  incoming_slot_.resize(incoming_start_[n]);
+  pool.run([&](int t) {
+    for (uint32_t i = thread_begin_[size_t(t)]; i < thread_begin_[size_t(t) + 1]; ++i)
+      incoming_start_[i] += thread_incoming_[size_t(t)];
     auto& next = thread_particle_contacts_[size_t(t)];
     const uint32_t first = thread_first_[size_t(t)];
     const TouchingPair* touch = touching_.data() + first;
-    for (uint32_t e = 0; e < thread_contacts_[size_t(t)]; ++e) incoming_slot_[next[touch[e].partner]++] = first + e;
+    for (uint32_t e = 0; e < thread_contacts_[size_t(t)]; ++e) {
+      const uint32_t j = touch[e].partner;
+      // The chunk holding j: this one or a later one (partners follow their owners).
+      size_t chunk = j >= thread_begin_[size_t(t)] ? size_t(t) : 0;
+      while (j >= thread_begin_[chunk + 1]) ++chunk;
+      incoming_slot_[thread_incoming_[chunk] + next[j]++] = first + e;
+    }
   });
 
   timers.add("contact", watch.seconds());

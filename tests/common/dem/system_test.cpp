@@ -114,7 +114,7 @@ void check_thread_counts(size_t n, bool sort_at_rebuild) {
   auto other = one;
   one.initialize(p1);
   one.advance(2000, p1);
-  for (int threads : {2, 3}) {
+  for (int threads : {2, 3, 5}) {
     auto many = other;
     ThreadPool pool(threads);
     many.initialize(pool);
@@ -127,6 +127,7 @@ TEST(DemSystem, ThreadCountDoesNotChangeResults) {
   check_thread_counts<2>(400, false);
   check_thread_counts<3>(300, false);
   check_thread_counts<3>(300, true);
+  check_thread_counts<2>(1, false);  // fewer particles than threads
 }
 
 // Storing the particles in spatial order at the rebuilds renumbers every list and mirrors the

@@ -145,8 +145,12 @@ class DemSystem {
   std::vector<size_t> thread_contacts_, thread_wall_contacts_;
   std::vector<uint32_t> thread_first_;  // first slot of each thread's touching pairs
   // Per thread and particle: the pairs of that thread's list where the particle is the partner,
-  // then where they go in incoming_slot_.
+  // then where they go in incoming_slot_ (relative to the particle's chunk).
   std::vector<std::vector<uint32_t>> thread_particle_contacts_;
+  std::vector<uint32_t> thread_begin_;  // first particle of each thread's chunk in step 1, then n
+  // The partners of each thread's pairs lie in [lo, hi): its counts are valid only there.
+  std::vector<uint32_t> thread_partners_lo_, thread_partners_hi_;
+  std::vector<uint32_t> thread_incoming_;  // incoming pairs of the chunks before each chunk
   std::vector<double> thread_overlap_;
   std::vector<long long> thread_bad_, thread_worst_;
   DemCounters counters_;
