@@ -1057,7 +1057,8 @@ struct GpuDem<Dim>::Impl {
       if (overlap > settings.max_overlap_fraction)
         throw RuntimeFailure(format(
             "overlap reached {} of a radius (limit {}) by step {}, t = {} s (gpu): the time step "
-            "is too large or the material too soft", overlap, settings.max_overlap_fraction, step, time));
+            "is too large, the material too soft, or a particle is wedged (between a moving wall "
+            "and a fixed one or packed particles)", overlap, settings.max_overlap_fraction, step, time));
       rebuild_due = d > xres;
       batch = safe_batch(d, last_speed);
       // max_speed2 and max_overlap_ratio restart for the next batch (adjacent fields).

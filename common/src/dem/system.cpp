@@ -431,7 +431,8 @@ void DemSystem<Dim>::step_with(const Model& law, ThreadPool& pool) {
   if (counters_.max_overlap_ratio > settings.max_overlap_fraction)
     throw RuntimeFailure(format(
         "overlap reached {} of a radius (limit {}) at particle {} at {}, step {}, t = {} s: the "
-        "time step is too large or the material too soft", counters_.max_overlap_ratio,
+        "time step is too large, the material too soft, or the particle is wedged (between a "
+        "moving wall and a fixed one or packed particles)", counters_.max_overlap_ratio,
         settings.max_overlap_fraction, particles.id[worst_particle], describe<Dim>(particles.position[worst_particle]),
         step, time_s));
   ++step;
