@@ -76,7 +76,24 @@ inline void store_fence() {
 #endif
 }
 
-// The moments of a row's nodes (pass 1 of the collision), one array per quantity over x.
+// Rows are collided and streamed in pieces of this many nodes (Fluid::sweep), a multiple of 8
+// so that a piece of a 64-byte aligned row is whole cache lines.
+constexpr int kChunk = 64;
+
+#if defined(__AVX512F__)
+constexpr int kVectorRegisters = 32;
+#else
+constexpr int kVectorRegisters = 16;
+#endif
+
+// Halfway bounce-back (boundaries.hpp): f*_i of a node next to a wall moving at u_w comes back
+// to the node as f_ī − 2 w_i ρ (e_i·u_w)/c_s²; cu = e_i·u_w.
+template <class L>
+inline double reflected(int i, double f, double density, double cu) {
+  return f - 2.0 * L::w[i] * density * cu / L::cs2;
+}
+
+// The moments of a piece's nodes (pass 1 of a two-pass collision), one array per quantity over x.
 template <int Dim>
 struct RowMoments {
   std::vector<double> drho, rho, uu, uf;  // ρ − 1, ρ, u·u, u·F
@@ -87,14 +104,12 @@ struct RowMoments {
   }
 };
 
-// The collision (Eq. 4.2 with Eq. 4.9) of a row of nodes, in two passes over the row, each
-// vectorised across the nodes: the moments of every node, then the relaxation of one pair of
-// opposite directions at a time. A single pass keeps the q populations, the moments and the
-// temporaries of a node live at once, more than the 16 vector registers (GCC spilled them to
-// the stack); a pair's loop needs only the pair and the moments.
-// Each pass copies the members it needs into locals before its loop, so that the compiler keeps
-// them in registers: read through `this`, a store to the buffers could alias them, and GCC
-// reloaded ω and redid ω·w_i for every 4 nodes (7 of a pair loop's 29 instructions).
+// The collision (Eq. 4.2 with Eq. 4.9) of a piece of a row, vectorised across its nodes: in one
+// pass, or in two (the moments of every node, then the relaxation of one pair of opposite
+// directions at a time) where one node's q populations, moments and temporaries would not fit
+// in the vector registers (collide). Each pass works on a local copy of the members, so that
+// the compiler keeps them in registers: read through `this`, a store to the buffers could alias
+// them, and GCC reloaded ω and redid ω·w_i for every 4 nodes (7 of a pair loop's 29 instructions).
 template <class L, bool forced, bool field>
 struct Collision {
   Bgk bgk;
@@ -103,12 +118,11 @@ struct Collision {
   const double* force_field;  // F[d·cells + cell] when field
   std::size_t cells;
 
-  // Pass 1: f points at the row's deviations f̄ = f − w (f[i·cells + x]), base is the row's first
-  // cell. Σ w = 1 and Σ w e = 0, so δρ = Σ f̄ and Σ f e = Σ f̄ e.
+  // Pass 1 of two: f points at the deviations f̄ = f − w of n nodes (f[i·cells + x]), base is
+  // the first node's cell.
   void moments(const double* __restrict f, std::size_t base, int n, RowMoments<L::dim>& m) const {
     const std::size_t stride = cells;
-    const std::array<double, L::dim> body = body_force;
-    const double* field_force = force_field;
+    const Collision local = *this;
     // D3Q15/D3Q19 in two loops, over the rest and axis directions (the first 1 + 2·dim) and then
     // the others, with the partial sums kept in m.drho and m.u: one loop over all q loaded them
     // at once and spilled them to the stack (D3Q15 24³ 8 % slower). D2Q9's nine fit.
@@ -129,26 +143,103 @@ struct Collision {
         sum.density += m.drho[x];
         for (int d = 0; d < L::dim; ++d) sum.momentum[d] += m.u[d][x];
       }
-      const double drho = sum.density;
-      const double rho = 1.0 + drho;
-      const std::array<double, L::dim>& j = sum.momentum;
-      std::array<double, L::dim> u;
-      if constexpr (!forced) {
-        const double inverse = 1.0 / rho;  // one division per node, not one per component
-        for (int d = 0; d < L::dim; ++d) u[d] = j[d] * inverse;
-      } else {
-        std::array<double, L::dim> force = body;
-        if constexpr (field)
-          for (int d = 0; d < L::dim; ++d) force[d] += field_force[d * stride + base + x];
-        u = GuoForcing::velocity<L::dim>(rho, j, force);
-        m.uf[x] = dot(u, force);
-        if constexpr (field)
-          for (int d = 0; d < L::dim; ++d) m.force[d][x] = force[d];
+      const NodeMoments node = local.node_moments(sum, base + x);
+      m.drho[x] = node.drho;
+      m.rho[x] = node.rho;
+      m.uu[x] = node.uu;
+      m.uf[x] = node.uf;
+      for (int d = 0; d < L::dim; ++d) m.u[d][x] = node.u[d];
+      if constexpr (field)
+        for (int d = 0; d < L::dim; ++d) m.force[d][x] = node.force[d];
+    }
+  }
+
+  // What the collision needs of one node: δρ, ρ, u (with the half-force shift when forced,
+  // Eq. 4.12), u·u, u·F and F, from the sums δρ = Σ f̄ and Σ f̄ e of its deviations (Σ w = 1 and
+  // Σ w e = 0, so they are the sums of f).
+  struct NodeMoments {
+    double drho, rho, uu, uf;
+    std::array<double, L::dim> u, force;
+  };
+  NodeMoments node_moments(const Moments<L>& sum, std::size_t cell) const {
+    NodeMoments m;
+    m.drho = sum.density;
+    m.rho = 1.0 + m.drho;
+    m.force = body_force;
+    m.uf = 0.0;
+    if constexpr (!forced) {
+      const double inverse = 1.0 / m.rho;  // one division per node, not one per component
+      for (int d = 0; d < L::dim; ++d) m.u[d] = sum.momentum[d] * inverse;
+    } else {
+      if constexpr (field)
+        for (int d = 0; d < L::dim; ++d) m.force[d] += force_field[d * cells + cell];
+      m.u = GuoForcing::velocity<L::dim>(m.rho, sum.momentum, m.force);
+      m.uf = dot(m.u, m.force);
+    }
+    m.uu = squared(m.u);
+    return m;
+  }
+
+  // The relaxation of the pair i, ī of one node's populations p (in place).
+  template <int i>
+  void relax_node_pair(std::array<double, L::q>& p, const NodeMoments& m) const {
+    constexpr int o = L::opposite[i];
+    if constexpr (o >= i) {
+      bgk.relax_pair<L>(i, p[i], p[o], m.drho, m.uu, m.u);
+      if constexpr (forced) {
+        p[i] += guo.source<L>(i, m.u, m.force, m.uf);
+        if constexpr (o != i) p[o] += guo.source<L>(o, m.u, m.force, m.uf);
       }
-      m.drho[x] = drho;
-      m.rho[x] = rho;
-      m.uu[x] = squared(u);
-      for (int d = 0; d < L::dim; ++d) m.u[d][x] = u[d];
+    }
+  }
+
+  // The collision of n nodes in one pass, each node's q populations and moments in registers
+  // (collide says where they fit): post[k·run + x] = f*_k of node x, rho[x] its density.
+  // flatten: everything it calls is inlined, or GCC calls the forcing's source per node and
+  // direction and the loop is not vectorised (5x slower with a force field).
+  [[gnu::flatten]] void collide_row(const double* __restrict f, std::size_t base, int n,
+                                    double* __restrict post, std::size_t run,
+                                    double* __restrict rho) const {
+    const std::size_t stride = cells;
+    const Collision local = *this;
+#pragma GCC ivdep
+    for (int x = 0; x < n; ++x) {
+      std::array<double, L::q> p;
+#pragma GCC unroll 32
+      for (int i = 0; i < L::q; ++i) p[i] = f[i * stride + x];
+      constexpr int split = L::q > 9 ? 1 + 2 * L::dim : 0;  // pass 1's order of the sums
+      Moments<L> sum = partial_moments<L, split, L::q>([&](int i) { return p[i]; });
+      if constexpr (split > 0) {
+        const Moments<L> part = partial_moments<L, 0, split>([&](int i) { return p[i]; });
+        sum.density += part.density;
+        for (int d = 0; d < L::dim; ++d) sum.momentum[d] += part.momentum[d];
+      }
+      const NodeMoments m = local.node_moments(sum, base + x);
+      [&]<int... i>(std::integer_sequence<int, i...>) {
+        (local.template relax_node_pair<i>(p, m), ...);
+      }(std::make_integer_sequence<int, L::q>{});
+#pragma GCC unroll 32
+      for (int i = 0; i < L::q; ++i) post[i * run + x] = p[i];
+      rho[x] = m.rho;
+    }
+  }
+
+  // The collision of nodes [a, b) of the row whose first node is `base` (f points at its
+  // populations): post[k·run + x] = f*_k of node x, rho[x] its density. One pass where a
+  // node's populations and temporaries fit in the vector registers, two passes (moments, then
+  // the pairs) where they do not: D3Q15/D3Q19 with 16 registers (AVX2) spilled them to the
+  // stack in one pass (20 % slower), D2Q9 with 16 and every lattice with 32 (AVX-512) run
+  // faster in one (docs/benchmarks.md).
+  void collide(const double* f, std::size_t base, int a, int b, double* post, std::size_t run,
+               double* rho, RowMoments<L::dim>& m) const {
+    if constexpr (L::q <= 9 || kVectorRegisters >= 32) {
+      collide_row(f + a, base + a, b - a, post + a, run, rho + a);
+    } else {
+      moments(f + a, base + a, b - a, m);
+      [&]<int... i>(std::integer_sequence<int, i...>) {
+        (relax_pair<i>(f + a, m, b - a, post + a, run), ...);
+      }(std::make_integer_sequence<int, L::q>{});
+      std::copy_n(m.rho.begin(), b - a, rho + a);
     }
   }
 
@@ -330,43 +421,48 @@ void Fluid<L>::sweep() {
                                 ? forced[0] == '1'
                                 : 2 * f_.size() * sizeof(double) > (std::size_t{32} << 20);
   pool_->parallel_for(cells_ / n0, [&](std::size_t row_begin, std::size_t row_end, int) {
+    // Two collided rows, the one being collided and the one being streamed:
+    // post[i·run + 1 + x] = f*_i of node x, with a spare slot at either end for the periodic
+    // wrap along x (plan_row), and the nodes' densities. A row of D3Q15 at n = 96 takes 12 KB,
+    // of D2Q9 at n = 1024 74 KB (in L2).
     const std::size_t run = n0 + 2;
-    const double* __restrict src = f_.data();
-    // One row post-collision, post[i·run + 1 + x] = f*_i of node x, with a spare slot at either
-    // end for the periodic wrap along x (stream_row); moments.rho[x] the density. A row of D3Q15
-    // at n = 96 takes 12 KB (stays in L1), of D2Q9 at n = 1024 74 KB (in L2): whole rows measured
-    // faster than L1-sized pieces of a row, whose shifted copies split cache lines between pieces.
-    std::vector<double> post_buffer(q * run);
-    RowMoments<dim> moments(n0);
-    for (std::size_t row = row_begin; row < row_end; ++row) {
+    std::array<std::vector<double>, 2> post{std::vector<double>(q * run),
+                                            std::vector<double>(q * run)};
+    std::array<std::vector<double>, 2> rho{std::vector<double>(n0), std::vector<double>(n0)};
+    std::array<std::array<RowLink, q>, 2> links;
+    RowMoments<dim> moments(kChunk);
+    // Row r is collided piece by piece while the pieces of row r − 1 are streamed to B: the
+    // stores to B then overlap the collision's arithmetic. Streaming a whole row after its
+    // collision stalled the core on the burst of stores (D2Q9 1024² +25 %, D3Q15 96³ +10 %
+    // measured, docs/benchmarks.md).
+    for (std::size_t row = row_begin; row <= row_end; ++row) {
+      const int now = row & 1, before = 1 - now;
       const std::size_t base = row * n0;
-      const double* f = src + base;
-      // The loops over directions (here and in bgk.hpp, guo_forcing.hpp, moments.hpp) are
-      // unrolled in full, and pass 2 is instantiated for each pair (the fold over i), so that
-      // every e_i is a constant and GCC vectorises the loops over x.
-      collision.moments(f, base, n0, moments);
-      [&]<int... i>(std::integer_sequence<int, i...>) {
-        (collision.template relax_pair<i>(f, moments, n0, post_buffer.data() + 1, run), ...);
-      }(std::make_integer_sequence<int, q>{});
-      stream_row(row, post_buffer.data(), moments.rho.data(), non_temporal);
+      for (int a = 0; a < n0; a += kChunk) {
+        const int b = std::min(a + kChunk, n0);
+        if (row < row_end)
+          collision.collide(f_.data() + base, base, a, b, post[now].data() + 1, run,
+                            rho[now].data(), moments);
+        if (row > row_begin)
+          stream_piece(links[before], post[before].data() + 1, rho[before].data(), a, b, run,
+                       non_temporal);
+      }
+      if (row < row_end) plan_row(row, post[now].data() + 1, rho[now].data(), links[now]);
     }
     store_fence();
   });
 }
 
 template <class L>
-void Fluid<L>::stream_row(std::size_t row, double* post, const double* rho, bool non_temporal) {
+void Fluid<L>::plan_row(std::size_t row, double* post, const double* rho,
+                        std::array<RowLink, q>& links) {
   const int n0 = grid_.n[0];
   const std::size_t run = n0 + 2, base = row * n0;
   double* dst = f_next_.data();
-  // Halfway bounce-back (boundaries.hpp): f*_i of a node next to a wall moving at u_w comes back
-  // to the node as f_ī − 2 w_i ρ (e_i·u_w)/c_s².
-  auto reflected = [](int i, double f, double density, double cu) {
-    return f - 2.0 * L::w[i] * density * cu / L::cs2;
-  };
   const std::array<int, dim> x = grid_.coordinates(base);
   for (int i = 0; i < q; ++i) {
-    double* p = post + i * run;  // p[1 + x]: f*_i of node x
+    double* p = post + i * run;  // p[x]: f*_i of node x
+    RowLink& link = links[i];
     // The faces that the row's links in direction i cross along y (and z): the same for every
     // node of the row. A wall wins over the other faces (the highest axis's wall velocity), then
     // an open face.
@@ -385,9 +481,8 @@ void Fluid<L>::stream_row(std::size_t row, double* post, const double* rho, bool
       }
     }
     if (wall) {  // the whole row reflects into itself
-      const double cu = dot_e<L>(i, wall->wall_velocity_lu);
-      for (int k = 0; k < n0; ++k) p[1 + k] = reflected(i, p[1 + k], rho[k], cu);
-      stream_copy(dst + L::opposite[i] * cells_ + base, p + 1, n0, non_temporal);
+      link = {RowLink::reflect, L::opposite[i] * cells_ + base, 0, n0,
+              dot_e<L>(i, wall->wall_velocity_lu)};
       continue;
     }
     // Along x only the end node's link (x + e_ix outside the box) can cross a face.
@@ -398,17 +493,43 @@ void Fluid<L>::stream_row(std::size_t row, double* post, const double* rho, bool
       const Face<dim>& face = boundaries_.face(0, cx > 0 ? 1 : 0);
       if (face.type == BoundaryType::wall)
         dst[L::opposite[i] * cells_ + base + end] =
-            reflected(i, p[1 + end], rho[end], dot_e<L>(i, face.wall_velocity_lu));
+            reflected<L>(i, p[end], rho[end], dot_e<L>(i, face.wall_velocity_lu));
       wrap = face.type == BoundaryType::periodic && !open;
-      if (wrap) p[1 + end - cx * n0] = p[1 + end];  // the spare slot read by x' = end + e_ix ∓ n0
+      if (wrap) p[end - cx * n0] = p[end];  // the spare slot read by x' = end + e_ix ∓ n0
     }
-    if (open) continue;  // dropped: fill_open_faces supplies the populations entering there
-    // Node x goes to x' = x + e_ix of the target row, so x' reads p[1 + x' − e_ix]. With the
-    // wrap the copy is the whole target row: on 64-byte aligned rows (n0 a multiple of 8) every
-    // cache line of B is then written by one run of non-temporal stores.
+    if (open) {  // dropped: fill_open_faces supplies the populations entering there
+      link = {RowLink::drop, 0, 0, 0, 0.0};
+      continue;
+    }
+    // Node x goes to x' = x + e_ix of the target row, so x' reads p[x' − e_ix]. With the wrap
+    // the copy is the whole target row.
     const int first = wrap || cx <= 0 ? 0 : 1, count = wrap ? n0 : n0 - (cx != 0);
-    stream_copy(dst + i * cells_ + grid_.index(to) + first, p + 1 - cx + first, count,
-                non_temporal);
+    link = {RowLink::shift, i * cells_ + grid_.index(to), first, count, 0.0};
+  }
+}
+
+template <class L>
+void Fluid<L>::stream_piece(const std::array<RowLink, q>& links, double* post, const double* rho,
+                            int a, int b, std::size_t run, bool non_temporal) {
+  double* dst = f_next_.data();
+  for (int i = 0; i < q; ++i) {
+    const RowLink& link = links[i];
+    double* p = post + i * run;
+    switch (link.kind) {
+      case RowLink::reflect:
+        for (int k = a; k < b; ++k) p[k] = reflected<L>(i, p[k], rho[k], link.cu);
+        stream_copy(dst + link.dst + a, p + a, b - a, non_temporal);
+        break;
+      case RowLink::shift: {
+        // Target nodes [lo, hi) of this piece; a piece of whole cache lines of B (kChunk a
+        // multiple of 8, rows 64-byte aligned where n0 is a multiple of 8) is written by one
+        // run of non-temporal stores.
+        const int lo = std::max(a, link.first), hi = std::min(b, link.first + link.count);
+        if (lo < hi) stream_copy(dst + link.dst + lo, p + lo - L::c[i][0], hi - lo, non_temporal);
+        break;
+      }
+      case RowLink::drop: break;
+    }
   }
 }
 
