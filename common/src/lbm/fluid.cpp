@@ -228,7 +228,7 @@ struct Collision {
   // populations): post[k·run + x] = f*_k of node x, rho[x] its density. One pass where a
   // node's populations and temporaries fit in the vector registers, two passes (moments, then
   // the pairs) where they do not: D3Q15/D3Q19 with 16 registers (AVX2) spilled them to the
-  // stack in one pass (20 % slower), D2Q9 with 16 and every lattice with 32 (AVX-512) run
+  // stack in one pass (17 % slower), D2Q9 with 16 and every lattice with 32 (AVX-512) run
   // faster in one (docs/benchmarks.md).
   void collide(const double* f, std::size_t base, int a, int b, double* post, std::size_t run,
                double* rho, RowMoments<L::dim>& m) const {
