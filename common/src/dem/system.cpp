@@ -274,7 +274,8 @@ void DemSystem<Dim>::step_with(const Model& law, ThreadPool& pool) {
       const Vec<Dim> xi = x[i];
       const double ri = radius[i];
       own_first_[i] = first + uint32_t(count);
-      for (uint32_t k = start[i]; k < start[i + 1]; ++k) {
+      const uint32_t k_end = start[i + 1];  // a local: the stores below could alias start[]
+      for (uint32_t k = start[i]; k < k_end; ++k) {
         const uint32_t j = partner[k];
         const double reach = ri + radius[j];
         const double dist2 = squared_norm(Vec<Dim>(x[j] - xi));
