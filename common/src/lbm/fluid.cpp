@@ -180,17 +180,25 @@ struct Collision {
     return m;
   }
 
+  // The collision of the pair i, ī = L::opposite[i] of one node, a = f_i and b = f_ī in place:
+  // BGK (Eq. 4.2) plus, when forced, Guo's source (Eq. 4.9). Both passes call it.
+  template <int i>
+  void relax_pair_of_node(double& a, double& b, double drho, double uu,
+                          const std::array<double, L::dim>& u,
+                          const std::array<double, L::dim>& force, double uf) const {
+    constexpr int o = L::opposite[i];
+    bgk.relax_pair<L>(i, a, b, drho, uu, u);
+    if constexpr (forced) {
+      a += guo.source<L>(i, u, force, uf);
+      if constexpr (o != i) b += guo.source<L>(o, u, force, uf);
+    }
+  }
+
   // The relaxation of the pair i, ī of one node's populations p (in place).
   template <int i>
   void relax_node_pair(std::array<double, L::q>& p, const NodeMoments& m) const {
-    constexpr int o = L::opposite[i];
-    if constexpr (o >= i) {
-      bgk.relax_pair<L>(i, p[i], p[o], m.drho, m.uu, m.u);
-      if constexpr (forced) {
-        p[i] += guo.source<L>(i, m.u, m.force, m.uf);
-        if constexpr (o != i) p[o] += guo.source<L>(o, m.u, m.force, m.uf);
-      }
-    }
+    if constexpr (L::opposite[i] >= i)
+      relax_pair_of_node<i>(p[i], p[L::opposite[i]], m.drho, m.uu, m.u, m.force, m.uf);
   }
 
   // The collision of n nodes in one pass, each node's q populations and moments in registers
@@ -253,22 +261,15 @@ struct Collision {
       const double* __restrict fo = f + o * cells;
       double* __restrict pi = post + i * run;
       double* __restrict po = post + o * run;
-      const Bgk relax = bgk;
-      const GuoForcing forcing = guo;
-      const std::array<double, L::dim> body = body_force;
+      const Collision local = *this;  // a copy: the stores to post cannot alias it
 #pragma GCC ivdep
       for (int x = 0; x < n; ++x) {
-        std::array<double, L::dim> u;
+        std::array<double, L::dim> u, force = local.body_force;
         for (int d = 0; d < L::dim; ++d) u[d] = m.u[d][x];
+        if constexpr (field)
+          for (int d = 0; d < L::dim; ++d) force[d] = m.force[d][x];
         double a = fi[x], b = fo[x];
-        relax.relax_pair<L>(i, a, b, m.drho[x], m.uu[x], u);
-        if constexpr (forced) {
-          std::array<double, L::dim> force = body;
-          if constexpr (field)
-            for (int d = 0; d < L::dim; ++d) force[d] = m.force[d][x];
-          a += forcing.source<L>(i, u, force, m.uf[x]);
-          if constexpr (o != i) b += forcing.source<L>(o, u, force, m.uf[x]);
-        }
+        local.template relax_pair_of_node<i>(a, b, m.drho[x], m.uu[x], u, force, m.uf[x]);
         pi[x] = a;
         if constexpr (o != i) po[x] = b;
       }
