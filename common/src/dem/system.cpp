@@ -250,11 +250,14 @@ void DemSystem<Dim>::step_with(const Model& law, ThreadPool& pool) {
   auto& P = particles;
 
   // 1. Pair forces (stored per pair) and wall forces (per particle). The threads split the
-  // particles by work, a particle costing about a quarter of a listed pair: in the half list the
-  // low indices hold most pairs when the particles are not in spatial order (random generation).
+  // particles by work, modelled as a particle costing about a quarter of a listed pair (in the
+  // half list the low indices hold most pairs when the particles are not in spatial order) and
+  // corrected by the time each chunk took (AdaptiveSplit): where the touching pairs and wall
+  // contacts crowd into one chunk, as in a shoe full of discs above a die filling from below,
+  // the listed pairs alone split 60 : 40 or worse in time. No result depends on the split.
   Stopwatch watch;
   const auto work = [&](size_t i) { return i + 4 * size_t(pairs_.start[i]); };
-  pool.parallel_for_balanced(n, work, [&](size_t begin, size_t end, int t) {
+  pool.parallel_for_adaptive(n, work, contact_split_, [&](size_t begin, size_t end, int t) {
     // Which listed pairs touch: a distance test that reads only positions and radii. The chunk's
     // touching pairs get the slots from its first pair index on (a chunk has no more contacts
     // than listed pairs, so chunks never share a slot), written without a jump: in a bed about
@@ -383,7 +386,8 @@ void DemSystem<Dim>::step_with(const Model& law, ThreadPool& pool) {
   // 2. Gather per particle and integrate, Eq. 2.11–2.12 with β = rate · m.
   const CentralDifference integrator = CentralDifference::with_damping(dt, settings.damping_rate_1_s);
   const Vec<Dim> g = settings.gravity;
-  pool.parallel_for(n, [&](size_t begin, size_t end, int t) {
+  const auto particles_before = [](size_t i) { return i; };
+  pool.parallel_for_adaptive(n, particles_before, motion_split_, [&](size_t begin, size_t end, int t) {
     double max_d2 = 0;
     long long bad = -1;
     for (size_t i = begin; i < end; ++i) {

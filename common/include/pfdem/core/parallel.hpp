@@ -3,10 +3,13 @@
 // loop body sees, so results are deterministic for a given thread count (DESIGN §4). Each thread
 // runs its own chunk first and then any chunk nobody has started: when a worker is not running
 // (a machine busier than its cores, where the scheduler can hold a thread back for a whole time
-// slice), the caller does its chunk instead of waiting for it.
+// slice), the caller does its chunk instead of waiting for it. AdaptiveSplit sizes the chunks
+// of loops whose items cost unequal time.
 #pragma once
 
+#include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cstddef>
 #include <functional>
 #include <thread>
@@ -14,6 +17,54 @@
 #include <vector>
 
 namespace pfdem {
+
+// Chunk boundaries that learn from measured time. The first plan splits the modelled work
+// work(i) evenly (bisection: no cost per particle); after that each chunk's measured speed (work
+// per second, an exponential average with each sample clamped to a factor 2 of it, so that one
+// descheduled time slice does not throw the split) sets its share of the work, so a chunk whose
+// items cost more than the model says (denser packing, more contacts, a slower core) is given
+// fewer of them in the next call.
+class AdaptiveSplit {
+ public:
+  // Chunk c of [0, n) is [bounds[c], bounds[c + 1]) in the returned boundaries (chunks + 1).
+  template <typename Work>
+  const std::vector<size_t>& plan(size_t n, int chunks, Work&& work) {
+    if (speed_.size() != size_t(chunks)) speed_.assign(size_t(chunks), 1.0);
+    work_.assign(size_t(chunks), 0.0);
+    bounds_.assign(size_t(chunks) + 1, n);
+    bounds_[0] = 0;
+    double speeds = 0;
+    for (double v : speed_) speeds += v;
+    const double total = double(work(n));
+    double before = 0;  // the speed of the chunks before boundary k
+    for (int k = 1; k < chunks; ++k) {
+      before += speed_[size_t(k) - 1];
+      const double target = total * before / speeds;
+      size_t lo = bounds_[size_t(k) - 1], hi = n;  // first i with work(i) >= target
+      while (lo < hi) {
+        const size_t mid = lo + (hi - lo) / 2;
+        if (double(work(mid)) < target) lo = mid + 1; else hi = mid;
+      }
+      bounds_[size_t(k)] = lo;
+    }
+    for (int c = 0; c < chunks; ++c)
+      work_[size_t(c)] = double(work(bounds_[size_t(c) + 1])) - double(work(bounds_[size_t(c)]));
+    return bounds_;
+  }
+  // Chunk c of the last plan took `seconds` (called by the thread that ran it).
+  void measured(int chunk, double seconds) {
+    const size_t c = size_t(chunk);
+    if (!(seconds > 0) || !(work_[c] > 0)) return;
+    const double sample = std::clamp(work_[c] / seconds, 0.5 * speed_[c], 2.0 * speed_[c]);
+    speed_[c] += kGain * (sample - speed_[c]);
+  }
+  const std::vector<double>& speeds() const { return speed_; }
+
+ private:
+  static constexpr double kGain = 0.1;  // weight of the newest sample
+  std::vector<size_t> bounds_;
+  std::vector<double> work_, speed_;
+};
 
 class ThreadPool {
  public:
@@ -38,30 +89,21 @@ class ThreadPool {
       body(b, e, t);
     });
   }
-  // Runs body(begin, end, thread_index) on contiguous chunks of [0, n) of about equal work, where
-  // work(i) is the cost of [0, i) (non-decreasing, work(0) = 0): the thread boundaries are found
-  // by bisection, so uneven loops (a half neighbour list, whose first particles hold most pairs)
-  // split evenly at no cost per call.
+  // Runs body(begin, end, thread_index) on the contiguous chunks of [0, n) that `split` plans
+  // from the cost model work(i) (the cost of [0, i), non-decreasing, work(0) = 0) and from the
+  // time each chunk took in earlier calls, and times each chunk for the next plan. For loops
+  // whose result does not depend on where the chunks end, only how long they take.
   template <typename Work, typename Body>
-  void parallel_for_balanced(size_t n, Work&& work, Body&& body) {
+  void parallel_for_adaptive(size_t n, Work&& work, AdaptiveSplit& split, Body&& body) {
     if (size() == 1 || n < 2) {
       body(size_t(0), n, 0);
       return;
     }
-    const double total = double(work(n));
+    const std::vector<size_t>& bounds = split.plan(n, size(), work);
     run([&](int t) {
-      auto boundary = [&](int k) {
-        if (k == 0) return size_t(0);
-        if (k == size()) return n;
-        const double target = total * double(k) / double(size());
-        size_t lo = 0, hi = n;  // first i with work(i) >= target
-        while (lo < hi) {
-          const size_t mid = lo + (hi - lo) / 2;
-          if (double(work(mid)) < target) lo = mid + 1; else hi = mid;
-        }
-        return lo;
-      };
-      body(boundary(t), boundary(t + 1), t);
+      const auto start = std::chrono::steady_clock::now();
+      body(bounds[size_t(t)], bounds[size_t(t) + 1], t);
+      split.measured(t, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     });
   }
   static std::pair<size_t, size_t> chunk(size_t n, int t, int threads) {

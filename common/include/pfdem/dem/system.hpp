@@ -154,6 +154,7 @@ class DemSystem {
   std::vector<double> thread_overlap_;
   std::vector<long long> thread_bad_, thread_worst_;
   DemCounters counters_;
+  AdaptiveSplit contact_split_, motion_split_;  // step 1's and step 2's chunks (timing only)
 };
 
 }  // namespace pfdem::dem
