@@ -72,6 +72,14 @@ TEST(AdaptiveSplit, LearnsUnequalCostsFromMeasuredTimes) {
   split.measured(1, 1e-6 * t1);
   bounds = split.plan(n, 2, items);
   EXPECT_NEAR(double(bounds[1]), 400, 0.05 * 400);  // 3.4 % with the clamp, 6.8 % without
+
+  // A chunk that keeps taking far longer still gets a tenth of the fastest one's share.
+  for (int call = 0; call < 500; ++call) {
+    split.measured(0, 1.0);
+    split.measured(1, 1e-6 * cost(bounds[1], n));
+    bounds = split.plan(n, 2, items);
+  }
+  EXPECT_NEAR(double(bounds[1]), double(n) / 11, 1);
 }
 
 }  // namespace

@@ -23,7 +23,8 @@ namespace pfdem {
 // per second, an exponential average with each sample clamped to a factor 2 of it, so that one
 // descheduled time slice does not throw the split) sets its share of the work, so a chunk whose
 // items cost more than the model says (denser packing, more contacts, a slower core) is given
-// fewer of them in the next call.
+// fewer of them in the next call. A share never falls below a tenth of the largest one: a chunk
+// left without work would never be timed again.
 class AdaptiveSplit {
  public:
   // Chunk c of [0, n) is [bounds[c], bounds[c + 1]) in the returned boundaries (chunks + 1).
@@ -33,12 +34,14 @@ class AdaptiveSplit {
     work_.assign(size_t(chunks), 0.0);
     bounds_.assign(size_t(chunks) + 1, n);
     bounds_[0] = 0;
+    const double fastest = *std::max_element(speed_.begin(), speed_.end());
+    const auto share = [&](int c) { return std::max(speed_[size_t(c)], kMinShare * fastest); };
     double speeds = 0;
-    for (double v : speed_) speeds += v;
+    for (int c = 0; c < chunks; ++c) speeds += share(c);
     const double total = double(work(n));
-    double before = 0;  // the speed of the chunks before boundary k
+    double before = 0;  // the shares of the chunks before boundary k
     for (int k = 1; k < chunks; ++k) {
-      before += speed_[size_t(k) - 1];
+      before += share(k - 1);
       const double target = total * before / speeds;
       size_t lo = bounds_[size_t(k) - 1], hi = n;  // first i with work(i) >= target
       while (lo < hi) {
@@ -61,7 +64,8 @@ class AdaptiveSplit {
   const std::vector<double>& speeds() const { return speed_; }
 
  private:
-  static constexpr double kGain = 0.1;  // weight of the newest sample
+  static constexpr double kGain = 0.1;      // weight of the newest sample
+  static constexpr double kMinShare = 0.1;  // of the fastest chunk's
   std::vector<size_t> bounds_;
   std::vector<double> work_, speed_;
 };
