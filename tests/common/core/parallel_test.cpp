@@ -43,7 +43,9 @@ TEST(ThreadPool, AdaptiveChunksFirstSplitTheModelledWorkEvenly) {
     const double share = double(prefix[end[size_t(t)]] - prefix[begin[size_t(t)]]) / double(prefix[n]);
     EXPECT_NEAR(share, 1.0 / 3, double(n) / double(prefix[n]));
   }
-  for (double speed : split.speeds()) EXPECT_GT(speed, 0);  // every chunk was timed
+  // Every chunk was timed: its speed (work units per second, ~1e10 here) pulled the average up
+  // from its initial 1, by the clamped step 1 → 1.1.
+  for (double speed : split.speeds()) EXPECT_GT(speed, 1.05);
 }
 
 // Items of [0, 600) cost 3 time units each, the rest 1, while the model says all cost the same:
