@@ -1,17 +1,9 @@
-// GCC's tuning for AMD Zen 1 (AVX2 in two 128-bit halves) vectorises with 2 lanes; the
-// collision's long dependency chains (sums of q populations, division, relaxation) run 1.2-1.3x
-// faster with 4 lanes per iteration there (lbm_bench, docs/benchmarks.md). Where 256 bits is the
-// widest vector, prefer it; leave the compiler's choice on AVX-512 machines.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__AVX2__) && !defined(__AVX512F__)
-#pragma GCC target("prefer-vector-width=256")
-#endif
-
 #include "pfdem/lbm/fluid.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <string>
 #include <utility>
 
@@ -30,44 +22,92 @@ namespace pfdem::lbm {
 
 namespace {
 
-// Copies n doubles to dst (8-byte aligned, any offset); if non_temporal, with non-temporal stores where the
-// destination is vector-aligned: the lattice being written is not read again in this step, so
-// the stores bypass the cache and skip the read-for-ownership (write-allocate) of each line, a
-// third of the traffic of an ordinary two-lattice step. Ordinary stores for the unaligned head and
-// tail. The caller issues store_fence() before other threads may read dst.
-inline void stream_copy(double* __restrict dst, const double* __restrict src, std::size_t n,
-                        bool non_temporal) {
-  if (!non_temporal) {
-    for (std::size_t k = 0; k < n; ++k) dst[k] = src[k];
-    return;
-  }
+// --- packs of nodes ------------------------------------------------------------------------
+// The step works on packs of W consecutive nodes of a row held in one SIMD vector (the GCC/Clang
+// vector extension; plain double for W = 1). W is the widest of 8, 4, 2, 1 that the machine's
+// vectors hold and that divides the row length n0 (Fluid::sweep), so the packs of every row are
+// vector-aligned in the 64-byte-aligned lattices.
 #if defined(__AVX512F__)
-  constexpr std::uintptr_t align = 64;
+constexpr int kWidestPack = 8;
 #elif defined(__AVX__)
-  constexpr std::uintptr_t align = 32;
-#elif defined(__SSE2__)
-  constexpr std::uintptr_t align = 16;
+constexpr int kWidestPack = 4;
 #else
-  constexpr std::uintptr_t align = 1;
+constexpr int kWidestPack = 2;
 #endif
-  std::size_t k = 0;
-  if constexpr (align > 1) {
-    while (k < n && (reinterpret_cast<std::uintptr_t>(dst + k) & (align - 1)) != 0) {
-      dst[k] = src[k];
-      ++k;
-    }
-    constexpr std::size_t width = align / sizeof(double);
-    for (; k + width <= n; k += width) {
+
+template <int W>
+struct PackOf;
+template <>
+struct PackOf<1> {
+  using type = double;
+};
+template <>
+struct PackOf<2> {
+  typedef double type __attribute__((vector_size(16)));
+};
+template <>
+struct PackOf<4> {
+  typedef double type __attribute__((vector_size(32)));
+};
+template <>
+struct PackOf<8> {
+  typedef double type __attribute__((vector_size(64)));
+};
+template <int W>
+using Pack = typename PackOf<W>::type;
+
+template <int W>
+inline Pack<W> load(const double* p) {
+  Pack<W> v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+
+template <int W>
+inline double lane(const Pack<W>& v, int k) {
+  if constexpr (W == 1)
+    return v;
+  else
+    return v[k];
+}
+
+// Stores a pack at p (aligned to the pack's size). non_temporal: with a non-temporal store, which
+// skips the read-for-ownership (write-allocate) of the line: the lattice being written is not
+// read again in this step, and write-allocate would be a third of a step's traffic. The caller
+// issues store_fence() before other threads may read what it wrote.
+template <int W>
+inline void store(double* p, const Pack<W>& v, bool non_temporal) {
 #if defined(__AVX512F__)
-      _mm512_stream_pd(dst + k, _mm512_loadu_pd(src + k));
-#elif defined(__AVX__)
-      _mm256_stream_pd(dst + k, _mm256_loadu_pd(src + k));
-#elif defined(__SSE2__)
-      _mm_stream_pd(dst + k, _mm_loadu_pd(src + k));
+  if constexpr (W == 8)
+    if (non_temporal) return _mm512_stream_pd(p, reinterpret_cast<const __m512d&>(v));
 #endif
-    }
+#if defined(__AVX__)
+  if constexpr (W == 4)
+    if (non_temporal) return _mm256_stream_pd(p, reinterpret_cast<const __m256d&>(v));
+#endif
+#if defined(__SSE2__)
+  if constexpr (W == 2)
+    if (non_temporal) return _mm_stream_pd(p, reinterpret_cast<const __m128d&>(v));
+#endif
+  std::memcpy(p, &v, sizeof v);
+}
+
+// Lanes [from, to) of v only, to p + from …: the pack's other targets belong to another link.
+template <int W>
+inline void store_lanes(double* p, const Pack<W>& v, int from, int to) {
+  for (int k = from; k < to; ++k) p[k] = lane<W>(v, k);
+}
+
+// Lanes [k, k + W) of the 2W lanes of (lo, hi): the packs of a row shifted by k nodes.
+template <int k, int W>
+inline Pack<W> window(const Pack<W>& lo, const Pack<W>& hi) {
+  if constexpr (W == 1) {
+    return k == 0 ? lo : hi;
+  } else {
+    return [&]<int... j>(std::integer_sequence<int, j...>) {
+      return __builtin_shufflevector(lo, hi, (k + j)...);
+    }(std::make_integer_sequence<int, W>{});
   }
-  for (; k < n; ++k) dst[k] = src[k];
 }
 
 inline void store_fence() {
@@ -76,40 +116,14 @@ inline void store_fence() {
 #endif
 }
 
-// Rows are collided and streamed in pieces of this many nodes (Fluid::sweep), a multiple of 8
-// so that a piece of a 64-byte aligned row is whole cache lines.
-constexpr int kChunk = 64;
-
-#if defined(__AVX512F__)
-constexpr int kVectorRegisters = 32;
-#else
-constexpr int kVectorRegisters = 16;
-#endif
-
 // Halfway bounce-back (boundaries.hpp): f*_i of a node next to a wall moving at u_w comes back
-// to the node as f_ī − 2 w_i ρ (e_i·u_w)/c_s²; cu = e_i·u_w.
-template <class L>
-inline double reflected(int i, double f, double density, double cu) {
+// to the node as f_ī − 2 w_i ρ (e_i·u_w)/c_s²; cu = e_i·u_w. T: double or a pack.
+template <class L, class T>
+inline T reflected(int i, const T& f, const T& density, double cu) {
   return f - 2.0 * L::w[i] * density * cu / L::cs2;
 }
 
-// The moments of a piece's nodes (pass 1 of a two-pass collision), one array per quantity over x.
-template <int Dim>
-struct RowMoments {
-  std::vector<double> drho, rho, uu, uf;  // ρ − 1, ρ, u·u, u·F
-  std::array<std::vector<double>, Dim> u, force;  // force only for a force field
-  explicit RowMoments(int n) : drho(n), rho(n), uu(n), uf(n) {
-    for (auto& v : u) v.resize(n);
-    for (auto& v : force) v.resize(n);
-  }
-};
-
-// The collision (Eq. 4.2 with Eq. 4.9) of a piece of a row, vectorised across its nodes: in one
-// pass, or in two (the moments of every node, then the relaxation of one pair of opposite
-// directions at a time) where one node's q populations, moments and temporaries would not fit
-// in the vector registers (collide). Each pass works on a local copy of the members, so that
-// the compiler keeps them in registers: read through `this`, a store to the buffers could alias
-// them, and GCC reloaded ω and redid ω·w_i for every 4 nodes (7 of a pair loop's 29 instructions).
+// The collision (Eq. 4.2 with Eq. 4.9) of a pack of nodes, in place.
 template <class L, bool forced, bool field>
 struct Collision {
   Bgk bgk;
@@ -118,164 +132,298 @@ struct Collision {
   const double* force_field;  // F[d·cells + cell] when field
   std::size_t cells;
 
-  // Pass 1 of two: f points at the deviations f̄ = f − w of n nodes (f[i·cells + x]), base is
-  // the first node's cell.
-  void moments(const double* __restrict f, std::size_t base, int n, RowMoments<L::dim>& m) const {
-    const std::size_t stride = cells;
-    const Collision local = *this;
-    // D3Q15/D3Q19 in two loops, over the rest and axis directions (the first 1 + 2·dim) and then
-    // the others, with the partial sums kept in m.drho and m.u: one loop over all q loaded them
-    // at once and spilled them to the stack (D3Q15 24³ 8 % slower). D2Q9's nine fit.
-    constexpr int split = L::q > 9 ? 1 + 2 * L::dim : 0;
-    if constexpr (split > 0) {
-#pragma GCC ivdep
-      for (int x = 0; x < n; ++x) {
-        const Moments<L> part =
-            partial_moments<L, 0, split>([&](int i) { return f[i * stride + x]; });
-        m.drho[x] = part.density;
-        for (int d = 0; d < L::dim; ++d) m.u[d][x] = part.momentum[d];
-      }
-    }
-#pragma GCC ivdep
-    for (int x = 0; x < n; ++x) {
-      Moments<L> sum = partial_moments<L, split, L::q>([&](int i) { return f[i * stride + x]; });
-      if constexpr (split > 0) {
-        sum.density += m.drho[x];
-        for (int d = 0; d < L::dim; ++d) sum.momentum[d] += m.u[d][x];
-      }
-      const NodeMoments node = local.node_moments(sum, base + x);
-      m.drho[x] = node.drho;
-      m.rho[x] = node.rho;
-      m.uu[x] = node.uu;
-      m.uf[x] = node.uf;
-      for (int d = 0; d < L::dim; ++d) m.u[d][x] = node.u[d];
-      if constexpr (field)
-        for (int d = 0; d < L::dim; ++d) m.force[d][x] = node.force[d];
-    }
-  }
-
-  // What the collision needs of one node: δρ, ρ, u (with the half-force shift when forced,
-  // Eq. 4.12), u·u, u·F and F, from the sums δρ = Σ f̄ and Σ f̄ e of its deviations (Σ w = 1 and
-  // Σ w e = 0, so they are the sums of f).
-  struct NodeMoments {
-    double drho, rho, uu, uf;
-    std::array<double, L::dim> u, force;
-  };
-  NodeMoments node_moments(const Moments<L>& sum, std::size_t cell) const {
-    NodeMoments m;
-    m.drho = sum.density;
-    m.rho = 1.0 + m.drho;
-    m.force = body_force;
-    m.uf = 0.0;
+  // p[i]: the deviations f̄_i = f_i − w_i of W nodes from `cell` on, replaced by f̄*_i; returns
+  // their densities. δρ = Σ f̄ and Σ f̄ e are the sums of f (Σ w = 1, Σ w e = 0); u carries the
+  // half-force shift when forced (Eq. 4.12).
+  template <int W>
+  Pack<W> collide(std::array<Pack<W>, L::q>& p, std::size_t cell) const {
+    using P = Pack<W>;
+    const Moments<L, P> sum = partial_moments<L, 0, L::q, P>([&](int i) { return p[i]; });
+    const P drho = sum.density, rho = 1.0 + drho;
+    std::array<P, L::dim> u, force;
+    P uf{};
     if constexpr (!forced) {
-      const double inverse = 1.0 / m.rho;  // one division per node, not one per component
-      for (int d = 0; d < L::dim; ++d) m.u[d] = sum.momentum[d] * inverse;
+      const P inverse = 1.0 / rho;  // one division per node, not one per component
+      for (int d = 0; d < L::dim; ++d) u[d] = sum.momentum[d] * inverse;
     } else {
-      if constexpr (field)
-        for (int d = 0; d < L::dim; ++d) m.force[d] += force_field[d * cells + cell];
-      m.u = GuoForcing::velocity<L::dim>(m.rho, sum.momentum, m.force);
-      m.uf = dot(m.u, m.force);
-    }
-    m.uu = squared(m.u);
-    return m;
-  }
-
-  // The collision of the pair i, ī = L::opposite[i] of one node, a = f_i and b = f_ī in place:
-  // BGK (Eq. 4.2) plus, when forced, Guo's source (Eq. 4.9). Both passes call it.
-  template <int i>
-  void relax_pair_of_node(double& a, double& b, double drho, double uu,
-                          const std::array<double, L::dim>& u,
-                          const std::array<double, L::dim>& force, double uf) const {
-    constexpr int o = L::opposite[i];
-    bgk.relax_pair<L>(i, a, b, drho, uu, u);
-    if constexpr (forced) {
-      a += guo.source<L>(i, u, force, uf);
-      if constexpr (o != i) b += guo.source<L>(o, u, force, uf);
-    }
-  }
-
-  // The relaxation of the pair i, ī of one node's populations p (in place).
-  template <int i>
-  void relax_node_pair(std::array<double, L::q>& p, const NodeMoments& m) const {
-    if constexpr (L::opposite[i] >= i)
-      relax_pair_of_node<i>(p[i], p[L::opposite[i]], m.drho, m.uu, m.u, m.force, m.uf);
-  }
-
-  // The collision of n nodes in one pass, each node's q populations and moments in registers
-  // (collide says where they fit): post[k·run + x] = f*_k of node x, rho[x] its density.
-  // flatten: everything it calls is inlined, or GCC calls the forcing's source per node and
-  // direction and the loop is not vectorised (5x slower with a force field).
-  [[gnu::flatten]] void collide_row(const double* __restrict f, std::size_t base, int n,
-                                    double* __restrict post, std::size_t run,
-                                    double* __restrict rho) const {
-    const std::size_t stride = cells;
-    const Collision local = *this;
-#pragma GCC ivdep
-    for (int x = 0; x < n; ++x) {
-      std::array<double, L::q> p;
-#pragma GCC unroll 32
-      for (int i = 0; i < L::q; ++i) p[i] = f[i * stride + x];
-      constexpr int split = L::q > 9 ? 1 + 2 * L::dim : 0;  // pass 1's order of the sums
-      Moments<L> sum = partial_moments<L, split, L::q>([&](int i) { return p[i]; });
-      if constexpr (split > 0) {
-        const Moments<L> part = partial_moments<L, 0, split>([&](int i) { return p[i]; });
-        sum.density += part.density;
-        for (int d = 0; d < L::dim; ++d) sum.momentum[d] += part.momentum[d];
+      for (int d = 0; d < L::dim; ++d) {
+        force[d] = P{} + body_force[d];
+        if constexpr (field) force[d] += load<W>(force_field + d * cells + cell);
       }
-      const NodeMoments m = local.node_moments(sum, base + x);
-      [&]<int... i>(std::integer_sequence<int, i...>) {
-        (local.template relax_node_pair<i>(p, m), ...);
-      }(std::make_integer_sequence<int, L::q>{});
-#pragma GCC unroll 32
-      for (int i = 0; i < L::q; ++i) post[i * run + x] = p[i];
-      rho[x] = m.rho;
+      u = GuoForcing::velocity<L::dim>(rho, sum.momentum, force);
+      uf = dot(u, force);
     }
+    const P uu = squared(u);
+    [&]<int... i>(std::integer_sequence<int, i...>) {
+      (relax_pair<i>(p, drho, uu, u, force, uf), ...);
+    }(std::make_integer_sequence<int, L::q>{});
+    return rho;
   }
 
-  // The collision of nodes [a, b) of the row whose first node is `base` (f points at its
-  // populations): post[k·run + x] = f*_k of node x, rho[x] its density. One pass where a
-  // node's populations and temporaries fit in the vector registers, two passes (moments, then
-  // the pairs) where they do not: D3Q15/D3Q19 with 16 registers (AVX2) spilled them to the
-  // stack in one pass (17 % slower), D2Q9 with 16 and every lattice with 32 (AVX-512) run
-  // faster in one (docs/benchmarks.md).
-  void collide(const double* f, std::size_t base, int a, int b, double* post, std::size_t run,
-               double* rho, RowMoments<L::dim>& m) const {
-    if constexpr (L::q <= 9 || kVectorRegisters >= 32) {
-      collide_row(f + a, base + a, b - a, post + a, run, rho + a);
-    } else {
-      moments(f + a, base + a, b - a, m);
-      [&]<int... i>(std::integer_sequence<int, i...>) {
-        (relax_pair<i>(f + a, m, b - a, post + a, run), ...);
-      }(std::make_integer_sequence<int, L::q>{});
-      std::copy_n(m.rho.begin(), b - a, rho + a);
-    }
-  }
-
-  // Pass 2 for the pair i, ī = L::opposite[i] (i ≤ ī): post[k·run + x] = f*_k of node x.
-  template <int i>
-  void relax_pair(const double* __restrict f, const RowMoments<L::dim>& m, int n,
-                  double* __restrict post, std::size_t run) const {
+  // The pair i, ī = L::opposite[i] (once, for i ≤ ī): BGK (Eq. 4.2) and Guo's source (Eq. 4.9).
+  template <int i, class P>
+  void relax_pair(std::array<P, L::q>& p, const P& drho, const P& uu,
+                  const std::array<P, L::dim>& u, const std::array<P, L::dim>& force,
+                  const P& uf) const {
     constexpr int o = L::opposite[i];
     if constexpr (o >= i) {
-      const double* __restrict fi = f + i * cells;
-      const double* __restrict fo = f + o * cells;
-      double* __restrict pi = post + i * run;
-      double* __restrict po = post + o * run;
-      const Collision local = *this;  // a copy: the stores to post cannot alias it
-#pragma GCC ivdep
-      for (int x = 0; x < n; ++x) {
-        std::array<double, L::dim> u, force = local.body_force;
-        for (int d = 0; d < L::dim; ++d) u[d] = m.u[d][x];
-        if constexpr (field)
-          for (int d = 0; d < L::dim; ++d) force[d] = m.force[d][x];
-        double a = fi[x], b = fo[x];
-        local.template relax_pair_of_node<i>(a, b, m.drho[x], m.uu[x], u, force, m.uf[x]);
-        pi[x] = a;
-        if constexpr (o != i) po[x] = b;
+      bgk.relax_pair<L>(i, p[i], p[o], drho, uu, u);
+      if constexpr (forced) {
+        p[i] += guo.source<L>(i, u, force, uf);
+        if constexpr (o != i) p[o] += guo.source<L>(o, u, force, uf);
       }
     }
   }
 };
+
+// What direction i of a collided row does in B: shifted to its target row, reflected back into
+// the row (its links cross a wall along y or z), or dropped (they cross an open face). Along x
+// only the end node's link can cross a face: it wraps (periodic), bounces back, or neither (an
+// open face: fill_open_faces supplies the populations entering there). Places are offsets from
+// the row's node 0 in B, direction 0.
+struct RowLink {
+  enum Kind { shift, reflect, drop } kind;
+  std::ptrdiff_t dst;  // shift: node 0 of the target row, direction i; reflect: of this row, ī
+  double cu;           // reflect: e_i·u_wall
+  enum End { wrap, wall, none } end;  // e_ix ≠ 0, shift or drop: the end node's link along x
+  std::ptrdiff_t end_dst;             // wall: the end node, direction ī
+  double end_cu;                      // wall: e_i·u_wall of that x face
+};
+template <class L>
+struct RowPlan {
+  std::array<RowLink, L::q> links;
+  bool shifts_only;  // every link a shift (a row off the y and z faces)
+};
+
+// The links of the row whose node 0 has coordinates x (x[0] = 0). A wall wins over the other
+// faces (the highest axis's wall velocity), then an open face (boundaries.hpp). Rows with the same
+// position relative to the y and z faces (first, inner, last: RowPlans) have the same plan.
+template <class L>
+RowPlan<L> plan_row(const Grid<L::dim>& grid, const Boundaries<L::dim>& boundaries,
+                    const std::array<int, L::dim>& x) {
+  const int n0 = grid.n[0];
+  const std::ptrdiff_t cells = grid.cells(), base = grid.index(x);
+  RowPlan<L> plan{{}, true};
+  for (int i = 0; i < L::q; ++i) {
+    RowLink& link = plan.links[i];
+    // The faces that the row's links in direction i cross along y (and z): the same for every
+    // node of the row.
+    std::array<int, L::dim> to = x;
+    const Face<L::dim>* wall = nullptr;
+    bool open = false;
+    for (int a = 1; a < L::dim; ++a) {
+      to[a] += L::c[i][a];
+      const int side = to[a] < 0 ? 0 : (to[a] >= grid.n[a] ? 1 : -1);
+      if (side < 0) continue;
+      const Face<L::dim>& face = boundaries.face(a, side);
+      switch (face.type) {
+        case BoundaryType::periodic: to[a] += side == 0 ? grid.n[a] : -grid.n[a]; break;
+        case BoundaryType::wall: wall = &face; break;
+        case BoundaryType::open: open = true; break;
+      }
+    }
+    if (wall) {  // the whole row reflects into itself
+      link = {RowLink::reflect, L::opposite[i] * cells, dot_e<L>(i, wall->wall_velocity_lu),
+              RowLink::none, 0, 0.0};
+      plan.shifts_only = false;
+      continue;
+    }
+    link = {open ? RowLink::drop : RowLink::shift,
+            i * cells + static_cast<std::ptrdiff_t>(grid.index(to)) - base, 0.0, RowLink::none, 0,
+            0.0};
+    plan.shifts_only = plan.shifts_only && !open;
+    if (const int cx = L::c[i][0]; cx != 0) {
+      const Face<L::dim>& face = boundaries.face(0, cx > 0 ? 1 : 0);
+      if (face.type == BoundaryType::periodic) {
+        link.end = RowLink::wrap;
+      } else if (face.type == BoundaryType::wall) {
+        link.end = RowLink::wall;
+        link.end_dst = L::opposite[i] * cells + (cx > 0 ? n0 - 1 : 0);
+        link.end_cu = dot_e<L>(i, face.wall_velocity_lu);
+      }
+    }
+  }
+  return plan;
+}
+
+// The plans of the 3^(dim−1) kinds of rows (first, inner or last along y and along z), and which
+// kind a row is.
+template <class L>
+class RowPlans {
+ public:
+  RowPlans(const Grid<L::dim>& grid, const Boundaries<L::dim>& boundaries) : grid_(grid) {
+    for (int k = 0; k < kKinds; ++k) {
+      std::array<int, L::dim> x{};
+      for (int a = 1, kind = k; a < L::dim; ++a, kind /= 3)
+        x[a] = kind % 3 == 0 ? 0 : (kind % 3 == 1 ? 1 : grid.n[a] - 1);
+      plans_[k] = plan_row<L>(grid, boundaries, x);
+    }
+  }
+  const RowPlan<L>& of_row(std::size_t row) const {
+    int kind = 0;
+    for (int a = 1, weight = 1; a < L::dim; ++a, weight *= 3) {
+      const int y = static_cast<int>(row % grid_.n[a]);
+      row /= grid_.n[a];
+      kind += weight * (y == 0 ? 0 : (y == grid_.n[a] - 1 ? 2 : 1));
+    }
+    return plans_[kind];
+  }
+
+ private:
+  static constexpr int kKinds = L::dim == 2 ? 3 : 9;
+  Grid<L::dim> grid_;
+  std::array<RowPlan<L>, kKinds> plans_;
+};
+
+// Direction i of the pack of nodes [x, x + W) of a row (x > 0): its collided populations v,
+// those of the pack before, prev, and the densities rho. shifts_only: every link of the row is
+// a shift (a row off the y and z faces, most rows), known at compile time.
+template <class L, int W, int i, bool shifts_only>
+inline void stream_pack(double* b, const RowLink& link, const Pack<W>& v, const Pack<W>& prev,
+                        const Pack<W>& rho, int x, bool non_temporal) {
+  constexpr int cx = L::c[i][0];
+  if (!shifts_only && link.kind != RowLink::shift) {
+    if (link.kind == RowLink::reflect)
+      store<W>(b + link.dst + x, reflected<L>(i, v, rho, link.cu), non_temporal);
+    return;
+  }
+  if constexpr (cx == 0)
+    store<W>(b + link.dst + x, v, non_temporal);
+  else if constexpr (cx > 0)  // target nodes [x, x + W) take nodes x − 1 … x + W − 2
+    store<W>(b + link.dst + x, window<W - 1, W>(prev, v), non_temporal);
+  else  // target nodes [x − W, x) take nodes x − W + 1 … x
+    store<W>(b + link.dst + x - W, window<1, W>(prev, v), non_temporal);
+}
+
+// What the pack loop leaves of direction i: the row's first pack (it has no pack before it) and
+// the links of the end nodes across the x faces, node 0 (lane 0 of the first pack) and node
+// n0 − 1 (lane W − 1 of the last).
+template <class L, int W, int i>
+inline void stream_row_ends(double* b, const RowLink& link, const Pack<W>& first,
+                            const Pack<W>& last, const Pack<W>& first_rho,
+                            const Pack<W>& last_rho, int n0, bool non_temporal) {
+  constexpr int cx = L::c[i][0];
+  if (link.kind == RowLink::reflect) {
+    store<W>(b + link.dst, reflected<L>(i, first, first_rho, link.cu), non_temporal);
+    return;
+  }
+  if constexpr (cx == 0) {
+    if (link.kind == RowLink::shift) store<W>(b + link.dst, first, non_temporal);
+    return;
+  }
+  if (link.kind == RowLink::shift) {
+    if constexpr (cx > 0) {  // target nodes [0, W) take nodes n0 − 1, 0, …, W − 2
+      const Pack<W> out = window<W - 1, W>(last, first);
+      if (link.end == RowLink::wrap)
+        store<W>(b + link.dst, out, non_temporal);
+      else
+        store_lanes<W>(b + link.dst, out, 1, W);
+    } else {  // target nodes [n0 − W, n0) take nodes n0 − W + 1, …, n0 − 1, 0
+      const Pack<W> out = window<1, W>(last, first);
+      if (link.end == RowLink::wrap)
+        store<W>(b + link.dst + n0 - W, out, non_temporal);
+      else
+        store_lanes<W>(b + link.dst + n0 - W, out, 0, W - 1);
+    }
+  }
+  if (link.end == RowLink::wall) {
+    const double f_end = cx > 0 ? lane<W>(last, W - 1) : lane<W>(first, 0);
+    const double rho_end = cx > 0 ? lane<W>(last_rho, W - 1) : lane<W>(first_rho, 0);
+    b[link.end_dst] = reflected<L>(i, f_end, rho_end, link.end_cu);
+  }
+}
+
+// Collides one row of n0 nodes (f and b point at node 0 of the row, direction 0, in A and B;
+// `cell` is its index) pack by pack, and stores each pack's populations straight to their places
+// in B as the links say (plan_row): the pack of direction i shifted by e_ix nodes is assembled
+// from two neighbouring packs in registers (window), so every store is one whole aligned pack
+// and each population is written once. The row's first pack is stored last, with the end nodes.
+template <class L, int W, bool shifts_only, class C>
+[[gnu::flatten]] void collide_and_stream_row(const C& collision, const double* f, double* b,
+                                             std::size_t cells, std::size_t cell, int n0,
+                                             const std::array<RowLink, L::q>& links,
+                                             bool non_temporal) {
+  using P = Pack<W>;
+  constexpr int q = L::q;
+  const C local = collision;  // a copy: the stores to B cannot alias it (kept in registers)
+  const auto collide = [&](std::array<P, q>& p, int x) {
+#pragma GCC unroll 32
+    for (int i = 0; i < q; ++i) p[i] = load<W>(f + i * cells + x);
+    return local.template collide<W>(p, cell + x);
+  };
+  std::array<P, q> first, previous, p;
+  const P first_rho = collide(first, 0);
+  previous = first;
+  P rho = first_rho;
+  for (int x = W; x < n0; x += W) {
+    rho = collide(p, x);
+    [&]<int... i>(std::integer_sequence<int, i...>) {
+      (stream_pack<L, W, i, shifts_only>(b, links[i], p[i], previous[i], rho, x, non_temporal),
+       ...);
+    }(std::make_integer_sequence<int, q>{});
+    previous = p;
+  }
+  [&]<int... i>(std::integer_sequence<int, i...>) {
+    (stream_row_ends<L, W, i>(b, links[i], first[i], previous[i], first_rho, rho, n0,
+                              non_temporal),
+     ...);
+  }(std::make_integer_sequence<int, q>{});
+}
+
+// Direction i of a pack of nodes [x, x + W) of a row whose packs are not aligned (its length n0
+// not a multiple of W): stored unaligned at x + e_ix, the end nodes' lanes one by one.
+template <class L, int W, int i, bool shifts_only>
+inline void stream_unaligned_pack(double* b, const RowLink& link, const Pack<W>& v,
+                                  const Pack<W>& rho, int x, int n0) {
+  constexpr int cx = L::c[i][0];
+  if (!shifts_only && link.kind == RowLink::reflect) {
+    store<W>(b + link.dst + x, reflected<L>(i, v, rho, link.cu), false);
+    return;
+  }
+  const bool shift = shifts_only || link.kind == RowLink::shift;
+  if constexpr (cx == 0) {
+    if (shift) store<W>(b + link.dst + x, v, false);
+  } else if constexpr (cx > 0) {  // node n0 − 1 is lane W − 1 of the last pack
+    const bool last = x + W == n0;
+    if (shift && !last) store<W>(b + link.dst + x + 1, v, false);
+    if (shift && last) {
+      store_lanes<W>(b + link.dst + x + 1, v, 0, W - 1);
+      if (link.end == RowLink::wrap) b[link.dst] = lane<W>(v, W - 1);
+    }
+    if (last && link.end == RowLink::wall)
+      b[link.end_dst] = reflected<L>(i, lane<W>(v, W - 1), lane<W>(rho, W - 1), link.end_cu);
+  } else {  // node 0 is lane 0 of the first pack
+    if (shift && x > 0) store<W>(b + link.dst + x - 1, v, false);
+    if (shift && x == 0) {
+      store_lanes<W>(b + link.dst - 1, v, 1, W);
+      if (link.end == RowLink::wrap) b[link.dst + n0 - 1] = lane<W>(v, 0);
+    }
+    if (x == 0 && link.end == RowLink::wall)
+      b[link.end_dst] = reflected<L>(i, lane<W>(v, 0), lane<W>(rho, 0), link.end_cu);
+  }
+}
+
+// collide_and_stream_row for a row of n0 ≥ W nodes, n0 not a multiple of W: packs at x = 0, W,
+// 2W, … and a last one at n0 − W that overlaps the one before (its nodes are collided twice, to
+// the same values, and stored twice), with ordinary unaligned stores.
+template <class L, int W, bool shifts_only, class C>
+[[gnu::flatten]] void collide_and_stream_unaligned_row(const C& collision, const double* f,
+                                                       double* b, std::size_t cells,
+                                                       std::size_t cell, int n0,
+                                                       const std::array<RowLink, L::q>& links) {
+  using P = Pack<W>;
+  const C local = collision;
+  std::array<P, L::q> p;
+  for (int x = 0;; x = std::min(x + W, n0 - W)) {
+#pragma GCC unroll 32
+    for (int i = 0; i < L::q; ++i) p[i] = load<W>(f + i * cells + x);
+    const P rho = local.template collide<W>(p, cell + x);
+    [&]<int... i>(std::integer_sequence<int, i...>) {
+      (stream_unaligned_pack<L, W, i, shifts_only>(b, links[i], p[i], rho, x, n0), ...);
+    }(std::make_integer_sequence<int, L::q>{});
+    if (x == n0 - W) break;
+  }
+}
 
 }  // namespace
 
@@ -411,6 +559,18 @@ void Fluid<L>::step() {
 template <class L>
 template <typename Fluid<L>::Forcing mode>
 void Fluid<L>::sweep() {
+  // Packs of the widest width if it divides the rows (every pack aligned), or, for other row
+  // lengths, of the same width unaligned, or of the widest width that divides a short row.
+  const int n0 = grid_.n[0];
+  if (n0 % kWidestPack == 0) return sweep_packs<mode, kWidestPack, true>();
+  if (n0 >= kWidestPack) return sweep_packs<mode, kWidestPack, false>();
+  if (n0 % 2 == 0) return sweep_packs<mode, 2, true>();
+  sweep_packs<mode, 1, true>();
+}
+
+template <class L>
+template <typename Fluid<L>::Forcing mode, int W, bool aligned>
+void Fluid<L>::sweep_packs() {
   const Collision<L, mode != Forcing::none, mode == Forcing::field> collision{
       bgk_, guo_, body_force_, force_field_.data(), cells_};
   const int n0 = grid_.n[0];
@@ -421,117 +581,25 @@ void Fluid<L>::sweep() {
   const bool non_temporal = forced && (forced[0] == '0' || forced[0] == '1')
                                 ? forced[0] == '1'
                                 : 2 * f_.size() * sizeof(double) > (std::size_t{32} << 20);
+  const RowPlans<L> plans(grid_, boundaries_);
   pool_->parallel_for(cells_ / n0, [&](std::size_t row_begin, std::size_t row_end, int) {
-    // Two collided rows, the one being collided and the one being streamed:
-    // post[i·run + 1 + x] = f*_i of node x, with a spare slot at either end for the periodic
-    // wrap along x (plan_row), and the nodes' densities. A row of D3Q15 at n = 96 takes 12 KB,
-    // of D2Q9 at n = 1024 74 KB (in L2).
-    const std::size_t run = n0 + 2;
-    std::array<std::vector<double>, 2> post{std::vector<double>(q * run),
-                                            std::vector<double>(q * run)};
-    std::array<std::vector<double>, 2> rho{std::vector<double>(n0), std::vector<double>(n0)};
-    std::array<std::array<RowLink, q>, 2> links;
-    RowMoments<dim> moments(kChunk);
-    // Row r is collided piece by piece while the pieces of row r − 1 are streamed to B: the
-    // stores to B then overlap the collision's arithmetic. Streaming a whole row after its
-    // collision stalled the core on the burst of stores (D2Q9 1024² +25 %, D3Q15 96³ +10 %
-    // measured, docs/benchmarks.md).
-    for (std::size_t row = row_begin; row <= row_end; ++row) {
-      const int now = row & 1, before = 1 - now;
+    for (std::size_t row = row_begin; row < row_end; ++row) {
       const std::size_t base = row * n0;
-      for (int a = 0; a < n0; a += kChunk) {
-        const int b = std::min(a + kChunk, n0);
-        if (row < row_end)
-          collision.collide(f_.data() + base, base, a, b, post[now].data() + 1, run,
-                            rho[now].data(), moments);
-        if (row > row_begin)
-          stream_piece(links[before], post[before].data() + 1, rho[before].data(), a, b, run,
-                       non_temporal);
-      }
-      if (row < row_end) plan_row(row, post[now].data() + 1, rho[now].data(), links[now]);
+      const RowPlan<L>& plan = plans.of_row(row);
+      const double* a = f_.data() + base;
+      double* b = f_next_.data() + base;
+      using C = decltype(collision);
+      if constexpr (aligned)
+        (plan.shifts_only ? collide_and_stream_row<L, W, true, C>
+                          : collide_and_stream_row<L, W, false, C>)(collision, a, b, cells_, base,
+                                                                    n0, plan.links, non_temporal);
+      else
+        (plan.shifts_only ? collide_and_stream_unaligned_row<L, W, true, C>
+                          : collide_and_stream_unaligned_row<L, W, false, C>)(
+            collision, a, b, cells_, base, n0, plan.links);
     }
     store_fence();
   });
-}
-
-template <class L>
-void Fluid<L>::plan_row(std::size_t row, double* post, const double* rho,
-                        std::array<RowLink, q>& links) {
-  const int n0 = grid_.n[0];
-  const std::size_t run = n0 + 2, base = row * n0;
-  double* dst = f_next_.data();
-  const std::array<int, dim> x = grid_.coordinates(base);
-  for (int i = 0; i < q; ++i) {
-    double* p = post + i * run;  // p[x]: f*_i of node x
-    RowLink& link = links[i];
-    // The faces that the row's links in direction i cross along y (and z): the same for every
-    // node of the row. A wall wins over the other faces (the highest axis's wall velocity), then
-    // an open face.
-    std::array<int, dim> to = x;
-    const Face<dim>* wall = nullptr;
-    bool open = false;
-    for (int a = 1; a < dim; ++a) {
-      to[a] += L::c[i][a];
-      const int side = to[a] < 0 ? 0 : (to[a] >= grid_.n[a] ? 1 : -1);
-      if (side < 0) continue;
-      const Face<dim>& face = boundaries_.face(a, side);
-      switch (face.type) {
-        case BoundaryType::periodic: to[a] += side == 0 ? grid_.n[a] : -grid_.n[a]; break;
-        case BoundaryType::wall: wall = &face; break;
-        case BoundaryType::open: open = true; break;
-      }
-    }
-    if (wall) {  // the whole row reflects into itself
-      link = {RowLink::reflect, L::opposite[i] * cells_ + base, 0, n0,
-              dot_e<L>(i, wall->wall_velocity_lu)};
-      continue;
-    }
-    // Along x only the end node's link (x + e_ix outside the box) can cross a face.
-    const int cx = L::c[i][0];
-    bool wrap = false;
-    if (cx != 0) {
-      const int end = cx > 0 ? n0 - 1 : 0;
-      const Face<dim>& face = boundaries_.face(0, cx > 0 ? 1 : 0);
-      if (face.type == BoundaryType::wall)
-        dst[L::opposite[i] * cells_ + base + end] =
-            reflected<L>(i, p[end], rho[end], dot_e<L>(i, face.wall_velocity_lu));
-      wrap = face.type == BoundaryType::periodic && !open;
-      if (wrap) p[end - cx * n0] = p[end];  // the spare slot read by x' = end + e_ix ∓ n0
-    }
-    if (open) {  // dropped: fill_open_faces supplies the populations entering there
-      link = {RowLink::drop, 0, 0, 0, 0.0};
-      continue;
-    }
-    // Node x goes to x' = x + e_ix of the target row, so x' reads p[x' − e_ix]. With the wrap
-    // the copy is the whole target row.
-    const int first = wrap || cx <= 0 ? 0 : 1, count = wrap ? n0 : n0 - (cx != 0);
-    link = {RowLink::shift, i * cells_ + grid_.index(to), first, count, 0.0};
-  }
-}
-
-template <class L>
-void Fluid<L>::stream_piece(const std::array<RowLink, q>& links, double* post, const double* rho,
-                            int a, int b, std::size_t run, bool non_temporal) {
-  double* dst = f_next_.data();
-  for (int i = 0; i < q; ++i) {
-    const RowLink& link = links[i];
-    double* p = post + i * run;
-    switch (link.kind) {
-      case RowLink::reflect:
-        for (int k = a; k < b; ++k) p[k] = reflected<L>(i, p[k], rho[k], link.cu);
-        stream_copy(dst + link.dst + a, p + a, b - a, non_temporal);
-        break;
-      case RowLink::shift: {
-        // Target nodes [lo, hi) of this piece; a piece of whole cache lines of B (kChunk a
-        // multiple of 8, rows 64-byte aligned where n0 is a multiple of 8) is written by one
-        // run of non-temporal stores.
-        const int lo = std::max(a, link.first), hi = std::min(b, link.first + link.count);
-        if (lo < hi) stream_copy(dst + link.dst + lo, p + lo - L::c[i][0], hi - lo, non_temporal);
-        break;
-      }
-      case RowLink::drop: break;
-    }
-  }
 }
 
 template <class L>

@@ -12,23 +12,24 @@ namespace pfdem::lbm {
 // e_i·v over the non-zero components of e_i only: the compiler may not drop a term 0·v (it is
 // −0 or NaN for some v), and these are a third of the products in D3Q15/D3Q19's collision. Where
 // i is a constant (the unrolled loops of the step) the test costs nothing.
-template <class L>
-inline double dot_e(int i, const std::array<double, L::dim>& v) {
-  double s = 0.0;
+// These formulas take T = double or a pack of doubles (the step's SIMD vectors, fluid.cpp).
+template <class L, class T>
+inline T dot_e(int i, const std::array<T, L::dim>& v) {
+  T s{};
   for (int d = 0; d < L::dim; ++d)
-    if (L::c[i][d] != 0) s += L::c[i][d] * v[d];
+    if (L::c[i][d] != 0) s += static_cast<double>(L::c[i][d]) * v[d];
   return s;
 }
 
 // a·b and u·u, summed in axis order.
-template <std::size_t D>
-inline double dot(const std::array<double, D>& a, const std::array<double, D>& b) {
-  double s = 0.0;
+template <class T, std::size_t D>
+inline T dot(const std::array<T, D>& a, const std::array<T, D>& b) {
+  T s{};
   for (std::size_t d = 0; d < D; ++d) s += a[d] * b[d];
   return s;
 }
-template <std::size_t D>
-inline double squared(const std::array<double, D>& u) {
+template <class T, std::size_t D>
+inline T squared(const std::array<T, D>& u) {
   return dot(u, u);
 }
 
@@ -45,22 +46,22 @@ inline double equilibrium(int i, double rho, const std::array<double, L::dim>& u
 // and a collision computes each pair of directions once. uu = u·u. Both parts are multiplied by
 // scale (the collision's ω) through the weight: with i a constant, scale·w_i is one product per
 // step, not one per node.
+template <class T = double>
 struct EquilibriumParts {
-  double even, odd;
+  T even, odd;
 };
-template <class L>
-inline EquilibriumParts equilibrium_parts(int i, double drho, double uu,
-                                          const std::array<double, L::dim>& u,
-                                          double scale = 1.0) {
-  const double cu = dot_e<L>(i, u);
-  const double rho = 1.0 + drho;
+template <class L, class T>
+inline EquilibriumParts<T> equilibrium_parts(int i, T drho, T uu, const std::array<T, L::dim>& u,
+                                             double scale = 1.0) {
+  const T cu = dot_e<L>(i, u);
+  const T rho = 1.0 + drho;
   const double w = scale * L::w[i];
   return {w * (drho + rho * (4.5 * cu * cu - 1.5 * uu)), (3.0 * w) * (rho * cu)};
 }
 
 template <class L>
 inline double equilibrium_deviation(int i, double drho, const std::array<double, L::dim>& u) {
-  const EquilibriumParts p = equilibrium_parts<L>(i, drho, squared(u), u);
+  const EquilibriumParts<double> p = equilibrium_parts<L>(i, drho, squared(u), u);
   return p.even + p.odd;
 }
 
@@ -75,10 +76,10 @@ struct Bgk {
   // deviations f̄ = f − w (the shift cancels in f − f^eq), for one pair of opposite directions i
   // and ī = L::opposite[i] from one evaluation of the equilibrium's parts (f_opposite is not
   // touched for the rest direction, ī = i). drho = ρ − 1, uu = u·u.
-  template <class L>
-  void relax_pair(int i, double& f_i, double& f_opposite, double drho, double uu,
-                  const std::array<double, L::dim>& u) const {
-    const EquilibriumParts p = equilibrium_parts<L>(i, drho, uu, u, omega);  // ω f^eq
+  template <class L, class T>
+  void relax_pair(int i, T& f_i, T& f_opposite, T drho, T uu,
+                  const std::array<T, L::dim>& u) const {
+    const EquilibriumParts<T> p = equilibrium_parts<L>(i, drho, uu, u, omega);  // ω f^eq
     f_i = (1.0 - omega) * f_i + (p.even + p.odd);
     if (L::opposite[i] != i) f_opposite = (1.0 - omega) * f_opposite + (p.even - p.odd);
   }

@@ -3,21 +3,22 @@
 //
 // Layout and step, chosen for memory bandwidth: structure of arrays f[α][cell] (each direction a
 // contiguous array, x fastest, 64-byte aligned), two lattices A and B. A step takes the lattice a
-// row (an x-run of nodes) at a time, in pieces of 64 nodes: it reads a piece's q populations
-// from A and collides its nodes (vectorised across them) into a row buffer that stays in cache,
-// and between two pieces copies the same piece of the previous row's buffer, each direction to
-// its shifted row in B (or reflects/drops it where the links cross a face: decided per row, not
-// per node), so that the stores to B overlap the collision; then it swaps A and B: q·8 bytes
-// read and q·8 written per node, the minimum for a two-lattice scheme. For lattices beyond the
-// caches (A + B > 32 MiB) the copies to B are non-temporal stores, which skip the
+// row (an x-run of nodes) at a time and the row a pack of W nodes at a time (W = 8 with AVX-512,
+// the widest SIMD vector that divides the row): it loads a pack's q populations from A, collides
+// them in registers, and stores each direction straight to its place in B, the packs shifted
+// along x assembled from two neighbouring packs in registers so that every store is a whole
+// aligned vector; where links cross a face (decided once per kind of row, not per node) they
+// are reflected or dropped instead. Then it swaps A and B: q·8 bytes read and q·8 written per
+// node, each population loaded and stored once, the minimum for a two-lattice scheme. For
+// lattices beyond the caches (A + B > 32 MiB) the stores are non-temporal, which skips the
 // read-for-ownership of each written line (otherwise a third of the traffic);
 // PFDEM_LBM_STREAMING_STORES=0/1 overrides.
-// Stored populations are post-streaming (pre-collision), so moments and IBM interpolation read them directly. They are stored as
-// deviations f̄_α = f_α − w_α from the fluid at rest with ρ = 1 (Skordos 1993; Palabos does the
-// same), so round-off is relative to the deviations: mass drifts ~1e-16 in 1e4 steps instead of
-// ~1e-12 (tests/common/lbm/mass_conservation_test.cpp). Rows of nodes are shared
-// among the threads of a ThreadPool; each population has one writer, so results do not depend on
-// the thread count.
+// Stored populations are post-streaming (pre-collision), so moments and IBM interpolation read
+// them directly. They are stored as deviations f̄_α = f_α − w_α from the fluid at rest with ρ = 1
+// (Skordos 1993; Palabos does the same), so round-off is relative to the deviations: mass drifts
+// ~1e-16 in 1e4 steps instead of ~1e-12 (tests/common/lbm/mass_conservation_test.cpp). Rows of
+// nodes are shared among the threads of a ThreadPool; each population has one writer, so results
+// do not depend on the thread count.
 //
 // Everything here is in lattice units (Δx = Δt = 1, density ~ 1); convert with
 // pfdem::units::LatticeScale. Supported lattices: D2Q9, D3Q15, D3Q19 (instantiated in fluid.cpp).
@@ -119,21 +120,8 @@ class Fluid {
   enum class Forcing { none, uniform, field };
   template <Forcing mode>
   void sweep();
-  // Where direction i of one collided row goes: copied to a shifted row of B (its target nodes
-  // [first, first + count) from index dst on), reflected back into the row at dst (its links
-  // cross a wall along y or z; cu = e_i·u_wall), or dropped (they cross an open face).
-  struct RowLink {
-    enum Kind { shift, reflect, drop } kind;
-    std::size_t dst;
-    int first, count;
-    double cu;
-  };
-  // The links of one collided row (post[i·(n0 + 2) + x], densities rho[x]); also writes the
-  // spare slots of the periodic wrap along x and the bounce-back at walls normal to x.
-  void plan_row(std::size_t row, double* post, const double* rho, std::array<RowLink, q>& links);
-  // Streams the target nodes [a, b) of each direction of a planned row to B.
-  void stream_piece(const std::array<RowLink, q>& links, double* post, const double* rho, int a,
-                    int b, std::size_t run, bool non_temporal);
+  template <Forcing mode, int W, bool aligned>
+  void sweep_packs();  // sweep() with packs of W nodes (aligned: W divides the rows)
   void fill_open_faces();
 
   Grid<dim> grid_;

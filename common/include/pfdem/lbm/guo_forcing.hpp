@@ -16,21 +16,21 @@ struct GuoForcing {
   double prefactor;  // 1 − 1/(2τ)
   explicit GuoForcing(double tau) : prefactor(1.0 - 0.5 / tau) {}
 
-  // Velocity with the half-force shift, u = (Σ f e + F/2)/ρ.
-  template <int Dim>
-  static std::array<double, Dim> velocity(double rho, const std::array<double, Dim>& momentum,
-                                          const std::array<double, Dim>& force) {
-    const double inverse = 1.0 / rho;  // one division per node, not one per component
-    std::array<double, Dim> u;
+  // Velocity with the half-force shift, u = (Σ f e + F/2)/ρ. T: double or a pack of doubles.
+  template <int Dim, class T>
+  static std::array<T, Dim> velocity(T rho, const std::array<T, Dim>& momentum,
+                                     const std::array<T, Dim>& force) {
+    const T inverse = 1.0 / rho;  // one division per node, not one per component
+    std::array<T, Dim> u;
     for (int d = 0; d < Dim; ++d) u[d] = (momentum[d] + 0.5 * force[d]) * inverse;
     return u;
   }
 
   // S_i (Eq. 4.9 with Guo's 3(e − u)); uf = u·F, the same for every direction of a node.
-  template <class L>
-  double source(int i, const std::array<double, L::dim>& u, const std::array<double, L::dim>& force,
-                double uf) const {
-    const double cu = dot_e<L>(i, u), cf = dot_e<L>(i, force);
+  template <class L, class T>
+  T source(int i, const std::array<T, L::dim>& u, const std::array<T, L::dim>& force,
+           T uf) const {
+    const T cu = dot_e<L>(i, u), cf = dot_e<L>(i, force);
     return prefactor * L::w[i] * (3.0 * (cf - uf) + 9.0 * cu * cf);
   }
 };

@@ -11,28 +11,29 @@ namespace pfdem::lbm {
 // one difference per pair serves every component of the momentum (e_ī = −e_i). partial_moments
 // takes the directions i in [first, last) and their opposites (which must lie in the same range);
 // f(i) returns population i.
-template <class L>
+template <class L, class T = double>
 struct Moments {
-  double density;                       // Σ f
-  std::array<double, L::dim> momentum;  // Σ f e
+  T density;                       // Σ f
+  std::array<T, L::dim> momentum;  // Σ f e
 };
-template <class L, int first, int last, class Populations>
-inline Moments<L> partial_moments(const Populations& f) {
+// T: double, or a pack of doubles (the step's SIMD vectors, fluid.cpp).
+template <class L, int first, int last, class T = double, class Populations>
+inline Moments<L, T> partial_moments(const Populations& f) {
   static_assert([] {
     for (int i = first; i < last; ++i)
       if (L::opposite[i] < first || L::opposite[i] >= last) return false;
     return true;
   }(), "a direction and its opposite must lie in the same range");
-  Moments<L> m{0.0, {}};
+  Moments<L, T> m{};
 #pragma GCC unroll 32
   for (int i = first; i < last; ++i) {
     const int o = L::opposite[i];
     if (o == i) m.density += f(i);
     if (o <= i) continue;
-    const double a = f(i), b = f(o);
+    const T a = f(i), b = f(o);
     m.density += a + b;
     for (int d = 0; d < L::dim; ++d)
-      if (L::c[i][d] != 0) m.momentum[d] += L::c[i][d] * (a - b);  // no 0·f terms (bgk.hpp, dot_e)
+      if (L::c[i][d] != 0) m.momentum[d] += static_cast<double>(L::c[i][d]) * (a - b);  // no 0·f terms (bgk.hpp, dot_e)
   }
   return m;
 }
