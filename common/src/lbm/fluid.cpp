@@ -71,10 +71,10 @@ inline double lane(const Pack<W>& v, int k) {
     return v[k];
 }
 
-// Stores a pack at p (aligned to the pack's size). non_temporal: with a non-temporal store, which
-// skips the read-for-ownership (write-allocate) of the line: the lattice being written is not
-// read again in this step, and write-allocate would be a third of a step's traffic. The caller
-// issues store_fence() before other threads may read what it wrote.
+// Stores a pack at p (aligned to the pack's size if non_temporal). non_temporal: with a
+// non-temporal store, which skips the read-for-ownership (write-allocate) of the line: the lattice
+// being written is not read again in this step, and write-allocate would be a third of a step's
+// traffic. The caller issues store_fence() before other threads may read what it wrote.
 template <int W>
 inline void store(double* p, const Pack<W>& v, bool non_temporal) {
 #if defined(__AVX512F__)
