@@ -110,6 +110,9 @@ inline Pack<W> window(const Pack<W>& lo, const Pack<W>& hi) {
   }
 }
 
+// How far ahead the step prefetches the populations it will load (nodes: 1 KiB per direction).
+constexpr int kPrefetchAhead = 128;
+
 inline void store_fence() {
 #if defined(__SSE2__)
   _mm_sfence();
@@ -356,6 +359,12 @@ template <class L, int W, bool shifts_only, class C>
   previous = first;
   P rho = first_rho;
   for (int x = W; x < n0; x += W) {
+    // The populations kPrefetchAhead nodes on (in this row or the next), into L1 only (NTA):
+    // the hardware prefetcher alone left a core short of bandwidth with 15 or 19 streams
+    // (D3Q15 96³ +30 %, D2Q9 1024² +15 %, docs/benchmarks.md).
+    if (cell + x + kPrefetchAhead < cells)
+#pragma GCC unroll 32
+      for (int i = 0; i < q; ++i) __builtin_prefetch(f + i * cells + x + kPrefetchAhead, 0, 0);
     rho = collide(p, x);
     [&]<int... i>(std::integer_sequence<int, i...>) {
       (stream_pack<L, W, i, shifts_only>(b, links[i], p[i], previous[i], rho, x, non_temporal),
