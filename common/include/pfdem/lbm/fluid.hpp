@@ -4,13 +4,13 @@
 // Layout and step, chosen for memory bandwidth: structure of arrays f[α][cell] (each direction a
 // contiguous array, x fastest, 64-byte aligned), two lattices A and B. A step takes the lattice a
 // row (an x-run of nodes) at a time and the row a pack of W nodes at a time (W = 8 with AVX-512,
-// the widest SIMD vector that divides the row): it loads a pack's q populations from A
-// (prefetched 128 nodes ahead), collides them in registers, and stores each direction straight
-// to its place in B, the packs shifted along x assembled from two neighbouring packs in registers
-// so that every store is a whole aligned vector; where links cross a face (decided once per kind
-// of row, not per node) they are reflected or dropped instead. Then it swaps A and B: q·8 bytes read and q·8 written per
-// node, each population loaded and stored once, the minimum for a two-lattice scheme. For
-// lattices beyond the caches (A + B > 32 MiB) the stores are non-temporal, which skips the
+// the widest SIMD vector that divides the row): it loads a pack's q populations from A (prefetched
+// 128 nodes ahead), collides them in registers, and stores each direction straight to its place in
+// B, the packs shifted along x assembled from two neighbouring packs in registers so that every
+// store is a whole aligned vector; where links cross a face (decided once per kind of row, not per
+// node) they are reflected or dropped instead. Then it swaps A and B: q·8 bytes read and q·8
+// written per node, each population loaded and stored once, the minimum for a two-lattice scheme.
+// For lattices beyond the caches (A + B > 32 MiB) the stores are non-temporal, which skips the
 // read-for-ownership of each written line (otherwise a third of the traffic);
 // PFDEM_LBM_STREAMING_STORES=0/1 overrides.
 // Stored populations are post-streaming (pre-collision), so moments and IBM interpolation read
