@@ -24,9 +24,9 @@ namespace {
 
 // --- packs of nodes ------------------------------------------------------------------------
 // The step works on packs of W consecutive nodes of a row held in one SIMD vector (the GCC/Clang
-// vector extension; plain double for W = 1). W is the widest of 8, 4, 2, 1 that the machine's
-// vectors hold and that divides the row length n0 (Fluid::sweep), so the packs of every row are
-// vector-aligned in the 64-byte-aligned lattices.
+// vector extension; plain double for W = 1). W is the machine's widest vector (Fluid::sweep):
+// rows whose length n0 it divides go in aligned packs (rows start at multiples of n0 in the
+// 64-byte-aligned lattices), longer rows in unaligned packs, shorter ones in packs of 2 or 1.
 #if defined(__AVX512F__)
 constexpr int kWidestPack = 8;
 #elif defined(__AVX__)
