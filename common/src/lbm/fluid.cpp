@@ -179,6 +179,16 @@ struct Collision {
   }
 };
 
+// Loads the q populations of the pack of nodes [x, x + W) of a row (f: node 0 of the row in A,
+// direction 0; `cell` its index) into p and collides them; returns their densities.
+template <int W, class C, std::size_t q>
+inline Pack<W> load_and_collide(const C& collision, const double* f, std::size_t cells,
+                                std::size_t cell, int x, std::array<Pack<W>, q>& p) {
+#pragma GCC unroll 32
+  for (std::size_t i = 0; i < q; ++i) p[i] = load<W>(f + i * cells + x);
+  return collision.template collide<W>(p, cell + x);
+}
+
 // What direction i of a collided row does in B: shifted to its target row, reflected back into
 // the row (its links cross a wall along y or z), or dropped (they cross an open face). Along x
 // only the end node's link can cross a face: it wraps (periodic), bounces back, or neither (an
@@ -349,23 +359,18 @@ template <class L, int W, bool shifts_only, class C>
   using P = Pack<W>;
   constexpr int q = L::q;
   const C local = collision;  // a copy: the stores to B cannot alias it (kept in registers)
-  const auto collide = [&](std::array<P, q>& p, int x) {
-#pragma GCC unroll 32
-    for (int i = 0; i < q; ++i) p[i] = load<W>(f + i * cells + x);
-    return local.template collide<W>(p, cell + x);
-  };
   std::array<P, q> first, previous, p;
-  const P first_rho = collide(first, 0);
+  const P first_rho = load_and_collide<W>(local, f, cells, cell, 0, first);
   previous = first;
   P rho = first_rho;
   for (int x = W; x < n0; x += W) {
     // The populations kPrefetchAhead nodes on (in this row or the next), into L1 only (NTA):
-    // the hardware prefetcher alone left a core short of bandwidth with 15 or 19 streams
-    // (D3Q15 96³ +30 %, D2Q9 1024² +15 %, docs/benchmarks.md).
+    // the hardware prefetcher alone left a core short of bandwidth with 9 to 19 streams
+    // (D3Q15 96³ +20-40 %, D2Q9 1024² +10-25 %, docs/benchmarks.md).
     if (cell + x + kPrefetchAhead < cells)
 #pragma GCC unroll 32
       for (int i = 0; i < q; ++i) __builtin_prefetch(f + i * cells + x + kPrefetchAhead, 0, 0);
-    rho = collide(p, x);
+    rho = load_and_collide<W>(local, f, cells, cell, x, p);
     [&]<int... i>(std::integer_sequence<int, i...>) {
       (stream_pack<L, W, i, shifts_only>(b, links[i], p[i], previous[i], rho, x, non_temporal),
        ...);
@@ -424,9 +429,7 @@ template <class L, int W, bool shifts_only, class C>
   const C local = collision;
   std::array<P, L::q> p;
   for (int x = 0;; x = std::min(x + W, n0 - W)) {
-#pragma GCC unroll 32
-    for (int i = 0; i < L::q; ++i) p[i] = load<W>(f + i * cells + x);
-    const P rho = local.template collide<W>(p, cell + x);
+    const P rho = load_and_collide<W>(local, f, cells, cell, x, p);
     [&]<int... i>(std::integer_sequence<int, i...>) {
       (stream_unaligned_pack<L, W, i, shifts_only>(b, links[i], p[i], rho, x, n0), ...);
     }(std::make_integer_sequence<int, L::q>{});
