@@ -750,8 +750,8 @@ struct GpuDem<Dim>::Impl {
     view.integrator = dem::CentralDifference::with_damping(settings.time_step_s, settings.damping_rate_1_s);
     d_view.reserve(1);
     rebuild();
-    // A thread per contact of the first lists and as many again: room for the bed to compact
-    // (die filling) before the grid stride needs a second pass.
+    // A thread per item of the first lists and as many again: room for the bed to compact
+    // before rebuild() has to grow the grid (and capture the graphs again).
     contact_grid = blocks(2 * (view.owned_pairs + view.listed_walls) + 1);
     // Capture every graph now, so that timed runs (Tables 2.3–2.6) do not include the capture.
     for (int k = 0; k <= kMaxGraphLog; ++k)
@@ -759,7 +759,7 @@ struct GpuDem<Dim>::Impl {
   }
 
   ~Impl() {
-    for (auto& [key, exec] : graphs) cudaGraphExecDestroy(exec);
+    drop_graphs();
     cudaFreeHost(totals_host);
     cudaFreeHost(monitor_host);
     cudaStreamDestroy(stream);
@@ -982,8 +982,23 @@ struct GpuDem<Dim>::Impl {
     refresh_view();
     ++rebuilds;
     rebuild_due = false;
+    // The graphs launch contact_forces with the grid of their capture. Lists that outgrow one
+    // thread per item would make every thread stride twice or more (the loose start of a die
+    // fill sized the grid: its dense flow then ran at 5e4 instead of 7.5e4 steps/s on an H200,
+    // docs/benchmarks.md 2026-12-20), so the grid is made twice the items again and the graphs
+    // are captured anew as they are next launched. No result depends on the grid.
+    const uint32_t items = view.owned_pairs + view.listed_walls;
+    if (!graphs.empty() && blocks(items + 1) > contact_grid) {
+      contact_grid = blocks(2 * items + 1);
+      drop_graphs();
+    }
   }
   uint32_t contact_grid = 1;  // blocks of contact_forces in the graphs
+
+  void drop_graphs() {
+    for (auto& [key, exec] : graphs) cudaGraphExecDestroy(exec);  // in flight: freed when done
+    graphs.clear();
+  }
 
   bool wall_moved(double t) const {
     const double xres2 = settings.rebuild_distance_m * settings.rebuild_distance_m;

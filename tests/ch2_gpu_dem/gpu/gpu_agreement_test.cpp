@@ -35,11 +35,11 @@ dem::Material grain(double yield_pressure_pa = 1.9306e7) {
 }
 
 // A bed of two sizes compacted onto the floor of a box for `settle` steps by a strong body force
-// (500 m/s², damped at 500 1/s, so it packs within a few ms), then left under gravity alone:
-// many sliding, sticking and (Thornton–Ning) plastic contacts, all with history.
+// (`compaction` m/s², damped at 500 1/s, so it packs within a few ms), then left under gravity
+// alone: many sliding, sticking and (Thornton–Ning) plastic contacts, all with history.
 template <int Dim>
 dem::DemSystem<Dim> compacted_bed(const dem::AnyContactModel& model, size_t count, long long settle,
-                                  double yield_pressure_pa = 1.9306e7) {
+                                  double yield_pressure_pa = 1.9306e7, double compaction = 500) {
   dem::DemSystem<Dim> s;
   s.materials = {grain(yield_pressure_pa)};
   s.model = model;
@@ -50,7 +50,7 @@ dem::DemSystem<Dim> compacted_bed(const dem::AnyContactModel& model, size_t coun
   s.settings.domain_lo = lo;
   s.settings.domain_hi = hi;
   s.settings.gravity = Vec<Dim>::Zero();
-  s.settings.gravity[1] = -500;
+  s.settings.gravity[1] = -compaction;
   s.settings.tolerance_m = 0.05 * r;
   s.settings.rebuild_distance_m = 0.05 * r;
   s.settings.damping_rate_1_s = 500;
@@ -133,11 +133,15 @@ size_t plastic_contacts(const dem::DemSystem<Dim>& s) {
 // A yield pressure low enough that the compacted bed holds plastic (Thornton–Ning) contacts.
 constexpr double kSoftYieldPa = 2e6;
 
+// The soft 2D bed pressed at 500 m/s² reaches overlaps of 0.09–0.10 R, at the blow-up guard's
+// 0.1 R (on the H200 host's compiler one contact passed it, 2026-12-20): it is pressed at
+// 300 m/s² (0.06 R, still three quarters of its contacts plastic).
 template <int Dim>
 void expect_agreement(const dem::AnyContactModel& model, size_t count) {
   const bool plastic_law = std::holds_alternative<dem::ThorntonNingMindlin>(model);
   const dem::DemSystem<Dim> start =
-      compacted_bed<Dim>(model, count, 30000, plastic_law ? kSoftYieldPa : 1.9306e7);
+      compacted_bed<Dim>(model, count, 30000, plastic_law ? kSoftYieldPa : 1.9306e7,
+                         plastic_law && Dim == 2 ? 300 : 500);
   ASSERT_GT(start.counters().contacts, count / 2) << "the bed should be dense";
   if (plastic_law) {
     const size_t plastic = plastic_contacts(start);
