@@ -53,7 +53,7 @@ include(CheckLanguage)
 check_language(CUDA)
 if(CMAKE_CUDA_COMPILER)
   # Set before enable_language, which otherwise caches nvcc's own default (52 up to CUDA 12, 75
-  # in CUDA 13: the H100 then ran JIT-compiled compute_75 PTX); a choice made with
+  # in CUDA 13, which an H100 can run only by JIT-compiling its PTX); a choice made with
   # -DCMAKE_CUDA_ARCHITECTURES=… or the CUDAARCHS environment variable is kept.
   if(NOT DEFINED CMAKE_CUDA_ARCHITECTURES AND NOT DEFINED ENV{CUDAARCHS})
     set(CMAKE_CUDA_ARCHITECTURES "90-real;90-virtual" CACHE STRING "CUDA architectures (H100 = 90, plus PTX)")
