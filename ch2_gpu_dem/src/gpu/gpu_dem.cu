@@ -749,10 +749,7 @@ struct GpuDem<Dim>::Impl {
     view.tolerance = settings.tolerance_m;
     view.integrator = dem::CentralDifference::with_damping(settings.time_step_s, settings.damping_rate_1_s);
     d_view.reserve(1);
-    rebuild();
-    // A thread per item of the first lists and as many again: room for the bed to compact
-    // before rebuild() has to grow the grid (and capture the graphs again).
-    contact_grid = blocks(2 * (view.owned_pairs + view.listed_walls) + 1);
+    rebuild();  // also sizes contact_grid for the first lists
     // Capture every graph now, so that timed runs (Tables 2.3–2.6) do not include the capture.
     for (int k = 0; k <= kMaxGraphLog; ++k)
       for (int parity = 0; parity < 2; ++parity) graph(k, parity);
@@ -982,13 +979,14 @@ struct GpuDem<Dim>::Impl {
     refresh_view();
     ++rebuilds;
     rebuild_due = false;
-    // The graphs launch contact_forces with the grid of their capture. Lists that outgrow one
-    // thread per item would make every thread stride twice or more (the loose start of a die
-    // fill sized the grid: its dense flow then ran at 5e4 instead of 7.5e4 steps/s on an H200,
-    // docs/benchmarks.md 2026-12-20), so the grid is made twice the items again and the graphs
-    // are captured anew as they are next launched. No result depends on the grid.
+    // The graphs launch contact_forces with the grid of their capture: a thread per item and as
+    // many again, room for the bed to compact. Lists that outgrow one thread per item would make
+    // every thread stride twice or more (the loose start of a die fill sized the grid: its dense
+    // flow then ran at 5e4 instead of 7.5e4 steps/s on an H200, docs/benchmarks.md 2026-12-20),
+    // so the grid is made twice the items again and the graphs are captured anew as they are
+    // next launched. No result depends on the grid.
     const uint32_t items = view.owned_pairs + view.listed_walls;
-    if (!graphs.empty() && blocks(items + 1) > contact_grid) {
+    if (blocks(items + 1) > contact_grid) {
       contact_grid = blocks(2 * items + 1);
       drop_graphs();
     }
