@@ -7,9 +7,9 @@
 //  - Full neighbour lists (each pair in both partners' lists). A step is DemSystem's two phases as
 //    two kernels: contact_forces (one thread per contact: each pair once, at the entry of its
 //    lower id, with that entry's history, and each wall slot of each particle, with its history;
-//    forces stored per entry and per slot) and gather_and_integrate (one thread per particle: it
-//    sums its wall forces in slot order, then its pair forces in list order, read at its own
-//    entry or at the partner's (mirror), then Eq. 2.11–2.12).
+//    forces stored per slot and at both entries of the pair, negated at the partner's) and
+//    gather_and_integrate (one thread per particle: it sums its wall forces in slot order, then
+//    its pair forces in list order, all read from its own slots and list, then Eq. 2.11–2.12).
 //    A thread per contact, not per particle, because a particle's contacts in one thread are a
 //    long serial chain of dependent divisions and square roots, and at 6000–20000 particles
 //    there are too few threads to hide it (measured: ~29 µs a step at 6000 discs, any N, with
@@ -140,8 +140,8 @@ struct DeviceView {
   uint32_t* partner = nullptr;
   ContactHistory<Dim>* history = nullptr;
   // Per list entry: the particle whose list it is, the same pair's entry in the partner's list,
-  // and (at the entry of the pair's lower id) the pair's force on that particle, its lever term
-  // and whether it touches in this step.
+  // and the pair's force on that particle, its lever term and whether it touches in this step
+  // (written at both entries by the thread of the pair's lower id).
   uint32_t* owner = nullptr;
   uint32_t* mirror = nullptr;
   Vec<Dim>* pair_force = nullptr;
@@ -389,7 +389,7 @@ __global__ void set_reference(const DeviceView<Dim>* view, int c) {
 //  contact_forces, one thread per contact, over the work lists: first the owned pairs, each
 //    evaluated once, at the entry of its lower id (as DemSystem evaluates pair i < j), with that
 //    entry's history, then the occupied wall slots, each with its history; results stored per
-//    entry and per slot;
+//    entry (both entries of the pair) and per slot;
 //  gather_and_integrate, one thread per particle: the sum of its wall forces in slot order and
 //    of its pair forces in its list's order (DemSystem's orders), then Eq. 2.11–2.12.
 // Both read the state of step n from buffer c; the second writes step n + 1 to buffer 1 − c.
@@ -411,10 +411,16 @@ __global__ void __launch_bounds__(kBlock) contact_forces(const DeviceView<Dim>* 
       const uint32_t pair = uint32_t(V.material[s]) * V.materials + uint32_t(V.material[o]);
       const bool touch = dem::particle_contact(law, V.pair_material[pair], b1, b2,
                                                V.integrator.dt, V.history[e], r);
+      // Stored at both entries of the pair, the partner's with the force negated (exact), so
+      // that each particle's gather reads its own list contiguously, with no mirror lookup.
+      const uint32_t m = V.mirror[e];
       V.touching[e] = touch;
+      V.touching[m] = touch;
       if (touch) {
         V.pair_force[e] = r.force_on_1;
+        V.pair_force[m] = -r.force_on_1;
         V.pair_arm[e] = r.arm;
+        V.pair_arm[m] = r.arm;
         worst = fmax(worst, r.overlap / fmin(rs, ro));
       }
     } else {
@@ -441,8 +447,11 @@ __global__ void __launch_bounds__(kBlock) contact_forces(const DeviceView<Dim>* 
 }
 
 // Sums only: the same expressions in the same order as DemSystem (walls in slot order into
-// fw, tw; then external force and gravity; then the pairs in list order), so the floating-point
-// results are the CPU's.
+// fw, tw; then external force and gravity; then the pairs in list order: f += F for the pairs it
+// owns, f += (−F) — which is f −= F to the bit — for the others), so the floating-point results
+// are the CPU's. The loads of a batch of entries do not depend on each other or on the flags
+// (an untouched entry's stale force is loaded and not used), so they are in flight together:
+// a thread per particle waits for a few loads, not for a chain of them per entry.
 template <int Dim>
 __global__ void __launch_bounds__(kBlock) gather_and_integrate(const DeviceView<Dim>* view, int c) {
   const DeviceView<Dim>& V = *view;
@@ -450,31 +459,47 @@ __global__ void __launch_bounds__(kBlock) gather_and_integrate(const DeviceView<
   if (s >= V.n) return;
   const double rs = V.radius[s], mass = V.mass[s];
 
+  // Empty slots read 0: the rebuild clears every flag, and only listed slots are written.
   Vec<Dim> fw = Vec<Dim>::Zero();
   Angular<Dim> tw = zero_angular<Dim>();
+  static_assert(kMaxWallSlots == 8, "the wall flags of a particle are read as one 64-bit word");
+  const uint64_t wall_flags = reinterpret_cast<const uint64_t*>(V.wall_touching)[s];
   uint32_t wall_contacts = 0;
-  for (uint32_t k = s * kMaxWallSlots; k < (s + 1) * kMaxWallSlots && V.wall_slot[k] >= 0; ++k) {
-    if (!V.wall_touching[k]) continue;
-    fw += V.wall_force[k];
-    tw += rs * V.wall_arm[k];
-    ++wall_contacts;
+  if (wall_flags != 0) {
+#pragma unroll
+    for (int j = 0; j < kMaxWallSlots; ++j) {
+      const size_t k = size_t(s) * kMaxWallSlots + j;
+      if (!((wall_flags >> (8 * j)) & 0xffu)) continue;
+      fw += V.wall_force[k];
+      tw += rs * V.wall_arm[k];
+      ++wall_contacts;
+    }
   }
 
   Vec<Dim> f = fw + V.external_force[s] + mass * V.gravity;
   Angular<Dim> arm = zero_angular<Dim>();
   uint32_t pair_contacts = 0;
-  const uint32_t begin = V.start[s], owned_end = begin + (V.pair_start[s + 1] - V.pair_start[s]);
-  for (uint32_t e = begin; e < V.start[s + 1]; ++e) {
-    const bool first = e < owned_end;           // the pair's lower id is s
-    const uint32_t k = first ? e : V.mirror[e];  // where the pair's force was stored
-    if (!V.touching[k]) continue;
-    if (first) {
-      f += V.pair_force[k];
-      ++pair_contacts;
-    } else {
-      f -= V.pair_force[k];
+  const uint32_t begin = V.start[s], end = V.start[s + 1];
+  const uint32_t owned_end = begin + (V.pair_start[s + 1] - V.pair_start[s]);
+  constexpr uint32_t kBatch = 4;
+  for (uint32_t e0 = begin; e0 < end; e0 += kBatch) {
+    bool touch[kBatch];
+    Vec<Dim> force[kBatch];
+    Angular<Dim> lever[kBatch];
+#pragma unroll
+    for (uint32_t b = 0; b < kBatch; ++b) {
+      const uint32_t e = min(e0 + b, end - 1);
+      touch[b] = e0 + b < end && V.touching[e];
+      force[b] = V.pair_force[e];
+      lever[b] = V.pair_arm[e];
     }
-    arm += V.pair_arm[k];
+#pragma unroll
+    for (uint32_t b = 0; b < kBatch; ++b) {
+      if (!touch[b]) continue;
+      f += force[b];
+      arm += lever[b];
+      pair_contacts += e0 + b < owned_end;
+    }
   }
   const Angular<Dim> torque = tw + rs * arm;
   Vec<Dim> x = V.x[c][s], v = V.v[c][s];
@@ -970,6 +995,8 @@ struct GpuDem<Dim>::Impl {
         history_prev.get(), wall_start.get());
     if (entries > 0) link_mirrors<Dim><<<blocks(entries), kBlock, 0, stream>>>(d_view.get(), entries);
     set_reference<Dim><<<blocks(n), kBlock, 0, stream>>>(d_view.get(), cur);
+    // The slots were rebuilt: clear their flags, so that empty slots read "not touching".
+    PFDEM_CUDA(cudaMemsetAsync(wall_touching.get(), 0, size_t(n) * kMaxWallSlots, stream));
     PFDEM_CUDA(cudaMemsetAsync(&monitor.get()->max_displacement2, 0, sizeof(unsigned long long), stream));
     PFDEM_CUDA(cudaGetLastError());
     wall_reference.resize(walls.size());
