@@ -1,5 +1,6 @@
 #include "die_filling_run.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "die_filling_case.hpp"
@@ -25,6 +26,16 @@ struct RunProgress {
   uint64_t next_series = 0;
   uint64_t next_moment = 0;
 };
+
+// Where a restarted run continues in a list of event times (snapshots, speed-up moments), which
+// may differ from the checkpointed run's list (one more moment after its end, say): events before
+// the restart time t are past, those after it are to come, and one at t itself was done if the
+// checkpointed run's counter `stored` says so.
+uint64_t resume_index(const std::vector<double>& times, uint64_t stored, double t, double half_step) {
+  const auto before = uint64_t(std::lower_bound(times.begin(), times.end(), t - half_step) - times.begin());
+  const auto up_to = uint64_t(std::upper_bound(times.begin(), times.end(), t + half_step) - times.begin());
+  return std::max(before, std::min(stored, up_to));
+}
 
 template <int Dim>
 class DieFillingRun {
@@ -264,6 +275,9 @@ class DieFillingRun {
     case_.system.load(in);
     if (!in.at_end()) speedup_rows_ = in.get_vector<SpeedupRow>();  // (absent before 2026-12-13)
     case_.system.settings.time_step_s = case_.safety * case_.system.rayleigh_time_step();
+    const double t = case_.system.time_s, half_step = 0.5 * case_.system.settings.time_step_s;
+    progress_.next_snapshot = resume_index(case_.snapshots_s, progress_.next_snapshot, t, half_step);
+    progress_.next_moment = resume_index(case_.speedup_moments_s, progress_.next_moment, t, half_step);
     log::info("restarted from {} at t = {} s (step {})", in.file().string(), case_.system.time_s,
               case_.system.step);
   }

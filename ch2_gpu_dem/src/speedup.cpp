@@ -1,5 +1,8 @@
 #include "speedup.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "gpu/gpu_dem.hpp"
 #include "pfdem/core/log.hpp"
 #include "pfdem/core/timer.hpp"
@@ -52,7 +55,9 @@ void write_speedup_csv(const std::string& file, const std::vector<SpeedupRow>& r
       "moment_s", "steps", "cpu_steps", "particles", "contacts", "cpu_wall_s", "cpu_mt_wall_s",
       "cpu_mt_threads", "ratio_percent", "speedup_cpu_mt", "motion_speedup_cpu_mt",
       "cpu_particle_steps_per_s", "cpu_mt_particle_steps_per_s"};
-  const bool gpu = !rows.empty() && rows.front().gpu;
+  // GPU columns when any row has a GPU timing (a GPU run continued on a machine without one
+  // keeps its earlier rows; its own rows have NaN there).
+  const bool gpu = std::any_of(rows.begin(), rows.end(), [](const SpeedupRow& r) { return r.gpu; });
   if (gpu)
     for (const char* c : {"gpu_wall_s", "speedup_gpu", "motion_speedup_gpu",
                           "gpu_particle_steps_per_s", "gpu_bytes_per_particle"})
@@ -66,7 +71,8 @@ void write_speedup_csv(const std::string& file, const std::vector<SpeedupRow>& r
         r.cpu_wall_s, r.cpu_mt_wall_s, double(r.threads),
         100.0 * (r.cpu_wall_s - r.cpu_mt_wall_s) / r.cpu_mt_wall_s, r.cpu_wall_s / r.cpu_mt_wall_s,
         r.cpu_motion_s / r.cpu_mt_motion_s, cpu_work / r.cpu_wall_s, cpu_work / r.cpu_mt_wall_s};
-    if (gpu) {
+    if (gpu && !r.gpu) row.insert(row.end(), 5, std::nan(""));
+    if (r.gpu) {
       const double per_step_cpu = r.cpu_wall_s / double(r.cpu_steps);
       const double per_step_gpu = r.gpu_wall_s / double(r.steps);
       row.insert(row.end(), {r.gpu_wall_s, per_step_cpu / per_step_gpu,
@@ -77,7 +83,7 @@ void write_speedup_csv(const std::string& file, const std::vector<SpeedupRow>& r
     csv.row(row);
     log::info("t = {} s: cpu {} s/step, cpu-mt x{}{}", r.moment_s, r.cpu_wall_s / double(r.cpu_steps),
               r.cpu_wall_s / r.cpu_mt_wall_s,
-              gpu ? format(", gpu {} s/step, speed-up x{}, {} particle-steps/s",
+              r.gpu ? format(", gpu {} s/step, speed-up x{}, {} particle-steps/s",
                            r.gpu_wall_s / double(r.steps),
                            (r.cpu_wall_s / double(r.cpu_steps)) / (r.gpu_wall_s / double(r.steps)),
                            double(r.steps) * double(r.particles) / r.gpu_wall_s)

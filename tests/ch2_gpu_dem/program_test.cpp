@@ -100,6 +100,24 @@ TEST(Ch2Program, RestartKeepsEarlierSpeedupRows) {
   EXPECT_NEAR(moments[1], 0.0005, 1e-6);
 }
 
+// A restart with other moments than the first run's (here a new list after its end) times those
+// still to come; the first run's rows stay.
+TEST(Ch2Program, RestartWithNewMomentsTimesThem) {
+  const std::string out = scratch("speedup_new_moments");
+  const std::string args = "--case die2d_6000 --quick --set run.snapshots=[] --set speedup.steps=5 --out " + out;
+  ASSERT_EQ(run(args + " --set speedup.moments=[0.0001,0.0002] --set run.end_time=0.0003").code, 0);
+  const Result resumed = run(args + " --set speedup.moments=[0.0004] --set run.end_time=0.0005 "
+                             "--restart " + out + "/checkpoint");
+  ASSERT_EQ(resumed.code, 0) << resumed.output;
+  std::istringstream csv(bytes(fs::path(out) / "series" / "speedup.csv"));
+  std::string line;
+  std::vector<double> moments;
+  std::getline(csv, line);  // header
+  while (std::getline(csv, line)) moments.push_back(std::stod(line.substr(0, line.find(','))));
+  ASSERT_EQ(moments.size(), 3u) << bytes(fs::path(out) / "series" / "speedup.csv");
+  EXPECT_NEAR(moments[2], 0.0004, 1e-6);
+}
+
 TEST(Ch2Program, InterruptWritesCheckpointAndRestartFinishes) {
   const std::string out = scratch("interrupted");
   const std::string args = std::string(kShort) + "--out " + out;  // the whole quick run: minutes
