@@ -1,0 +1,77 @@
+#!/usr/bin/env bash
+# Times the GPU step of this tree against another revision's, from the same states, alternated
+# (ch2_gpu_dem --bench rows: 200000 GPU steps per row). The GPU machine has no git, so first here:
+#   benchmarks/gpu_step_ab.sh prepare <rev>   # git archive <rev> into gpu_baseline/src (ignored)
+#   scripts/vendor_headers.sh                 # third_party/, if missing
+# then on the GPU machine, with carry ["third_party", "gpu_baseline"], all in ONE call (a later
+# call that carries gpu_baseline again replaces the baseline's build there):
+#   benchmarks/gpu_step_ab.sh build tests 2d [3d <checkpoint> <t>]
+#     build  both trees (this one in build/gpu, the baseline in gpu_baseline/build)
+#     tests  ctest -L gpu on this tree
+#     2d     die2d_6000 from the committed CPU states at 0.0382, 0.0763, 0.130 s, 2 repetitions
+#     3d     die3d_20000 from <checkpoint> (uncompressed) at its time <t>, 2 repetitions
+# Rows go to $OUT/ab_2d.txt, $OUT/ab_3d.txt (columns of series/speedup.csv, header last).
+# The row is timed at t + 1 µs; a baseline before 2026-12-20's resume_index (die_filling_run.cpp)
+# restarted from a checkpoint whose run timed moments of its own times none.
+set -uo pipefail
+cd "$(dirname "$0")/.."
+out=${OUT:-$PWD/runs/gpu-ab}
+mkdir -p "$out"
+options="-DCMAKE_BUILD_TYPE=Release -DPFDEM_THIRD_PARTY_DIR=$PWD/third_party/include -DPFDEM_BUILD_BENCHMARKS=OFF"
+
+bench() {  # bench <case> <state file> <t> <result file>
+  local end moment
+  moment=$(awk -v t="$3" 'BEGIN { printf "%.9g", t + 1e-6 }')
+  end=$(awk -v t="$3" 'BEGIN { printf "%.9g", t + 1e-5 }')
+  for rep in 1 2; do
+    for tree in new base; do
+      local bin=build/gpu/bin/ch2_gpu_dem folder=runs/gpu-ab/$1_$3_${tree}_$rep
+      [ $tree = base ] && bin=gpu_baseline/build/bin/ch2_gpu_dem
+      $bin --case "$1" --sim gpu --threads "$(nproc)" --restart "$2" --bench 200000 \
+           --bench-cpu-steps "${CPU_STEPS:-300}" --set "speedup.moments=[$moment]" \
+           --set run.end_time="$end" --set "run.snapshots=[]" --out "$folder" --overwrite \
+           > "$folder.log" 2>&1 || { echo "$tree at $3 s failed:"; tail -3 "$folder.log"; continue; }
+      echo "$1 t=$3 rep=$rep $tree: $(tail -1 "$folder/series/speedup.csv")" | tee -a "$4"
+    done
+  done
+}
+
+while [ $# -gt 0 ]; do
+  action=$1
+  shift
+  case "$action" in
+    prepare)
+      rm -rf gpu_baseline/src && mkdir -p gpu_baseline/src
+      git archive "${1:?prepare <rev>}" | tar -x -C gpu_baseline/src
+      find gpu_baseline/src -path '*/results/*' -delete  # states and figures are not needed there
+      rm -rf gpu_baseline/src/docs
+      shift
+      ;;
+    build)
+      nvidia-smi --query-gpu=name,memory.total,driver_version,clocks.max.sm --format=csv
+      cmake -S . -B build/gpu -G Ninja $options > /dev/null
+      cmake -S gpu_baseline/src -B gpu_baseline/build -G Ninja $options > /dev/null
+      cmake --build build/gpu -j "$(nproc)" --target ch2_gpu_dem ch2_gpu_agreement_test > "$out/build.txt" 2>&1 &&
+        cmake --build gpu_baseline/build -j "$(nproc)" --target ch2_gpu_dem >> "$out/build.txt" 2>&1 ||
+        { tail -20 "$out/build.txt"; exit 1; }
+      ;;
+    tests)
+      (cd build/gpu && ctest -L gpu --output-on-failure -V) > "$out/gputests.log" 2>&1
+      grep -E "Test +#|tests passed|difference|drift" "$out/gputests.log"
+      ;;
+    2d)
+      mkdir -p runs/gpu-ab
+      for t in 0.0382 0.0763 0.130; do
+        gunzip -c ch2_gpu_dem/results/cpu_2026-12-17/die2d_6000_one_diameter/t$t.chk.gz > runs/gpu-ab/2d_$t.chk
+        CPU_STEPS=${CPU_STEPS:-2000} bench die2d_6000 runs/gpu-ab/2d_$t.chk $t "$out/ab_2d.txt"
+      done
+      head -1 runs/gpu-ab/die2d_6000_0.130_new_1/series/speedup.csv >> "$out/ab_2d.txt"
+      ;;
+    3d)
+      mkdir -p runs/gpu-ab
+      bench die3d_20000 "${1:?3d <checkpoint> <t>}" "${2:?3d <checkpoint> <t>}" "$out/ab_3d.txt"
+      shift 2
+      ;;
+    *) echo "unknown action '$action' (prepare <rev> | build | tests | 2d | 3d <checkpoint> <t>)" >&2; exit 2 ;;
+  esac
+done
