@@ -11,6 +11,7 @@ Writes into RUN_FOLDER/figures/:
   table2_speedup.png              wall time per step of each simulator at each moment (if measured)
 """
 import csv
+import math
 import pathlib
 import sys
 import tomllib
@@ -116,14 +117,20 @@ def plot_speedup(run):
     width = 0.8 / len(sims)
     # cpu and cpu-mt may be timed over fewer steps (--bench-cpu-steps) than gpu: compare per step.
     cpu_steps = data.get("cpu_steps", data["steps"])
+    timed = []
     for n, (key, label) in enumerate(sims):
         steps = data["steps"] if key == "gpu_wall_s" else cpu_steps
-        ax.bar([x + n * width for x in xs], [w / s for w, s in zip(data[key], steps)], width, label=label)
+        per_step = [w / s for w, s in zip(data[key], steps)]
+        timed += [p for p in per_step if p > 0]
+        ax.bar([x + n * width for x in xs], per_step, width, label=label)
+    if timed:  # whole decades, so that both ends of the axis are labelled
+        ax.set_ylim(10 ** math.floor(math.log10(min(timed))), 10 ** math.ceil(math.log10(max(timed))))
     ax.set_xticks([x + 0.4 - width / 2 for x in xs], [f"{m:.4g} s" for m in moments])
     ax.set_yscale("log")
     ax.set_ylabel("wall time per step (s)")
-    ax.set_title("Tables 2.3/2.4/2.6: wall time per step per simulator")
-    ax.legend()
+    ax.set_title("Tables 2.3/2.4/2.6: wall time per step per simulator", pad=24)
+    # Above the axes: inside, it would cover the tallest (cpu) bars.
+    ax.legend(loc="lower center", bbox_to_anchor=(0.5, 1.0), ncols=len(sims), frameon=False)
     fig.tight_layout()
     out = run / "figures" / "table2_speedup.png"
     fig.savefig(out, dpi=110)
