@@ -6,10 +6,11 @@
 # then on the GPU machine, with carry ["third_party", "gpu_baseline"], all in ONE call (a later
 # call that carries gpu_baseline again replaces the baseline's build there):
 #   benchmarks/gpu_step_ab.sh build tests 2d [3d <checkpoint> <t>]
+#   e.g. 3d ch2_gpu_dem/results/h200_2026-12-20/die3d_20000_full/t0.1222.chk.gz 0.1222
 #     build  both trees (this one in build/gpu, the baseline in gpu_baseline/build)
 #     tests  ctest -L gpu on this tree
 #     2d     die2d_6000 from the committed CPU states at 0.0382, 0.0763, 0.130 s, 2 repetitions
-#     3d     die3d_20000 from <checkpoint> (uncompressed) at its time <t>, 2 repetitions
+#     3d     die3d_20000 from <checkpoint> (.chk or .chk.gz) at its time <t>, 2 repetitions
 # Rows go to $OUT/ab_2d.txt, $OUT/ab_3d.txt (columns of series/speedup.csv, header last).
 # The row is timed at t + 1 µs; a baseline before 2026-12-20's resume_index (die_filling_run.cpp)
 # restarted from a checkpoint whose run timed moments of its own times none.
@@ -69,7 +70,9 @@ while [ $# -gt 0 ]; do
       ;;
     3d)
       mkdir -p runs/gpu-ab
-      bench die3d_20000 "${1:?3d <checkpoint> <t>}" "${2:?3d <checkpoint> <t>}" "$out/ab_3d.txt"
+      state=${1:?3d <checkpoint> <t>}
+      case "$state" in *.gz) gunzip -c "$state" > runs/gpu-ab/3d.chk; state=runs/gpu-ab/3d.chk ;; esac
+      bench die3d_20000 "$state" "${2:?3d <checkpoint> <t>}" "$out/ab_3d.txt"
       shift 2
       ;;
     *) echo "unknown action '$action' (prepare <rev> | build | tests | 2d | 3d <checkpoint> <t>)" >&2; exit 2 ;;
