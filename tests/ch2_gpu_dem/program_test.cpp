@@ -25,6 +25,16 @@ Result run(const std::string& args, const std::string& background_then = "") {
 std::string scratch(const std::string& name) { return pfdem::testing::scratch_folder(CH2_SCRATCH, name); }
 std::string bytes(const fs::path& file) { return pfdem::testing::file_bytes(file); }
 
+// The moments of the rows of a run's series/speedup.csv.
+std::vector<double> speedup_moments(const std::string& out) {
+  std::istringstream csv(bytes(fs::path(out) / "series" / "speedup.csv"));
+  std::string line;
+  std::vector<double> moments;
+  std::getline(csv, line);  // header
+  while (std::getline(csv, line)) moments.push_back(std::stod(line.substr(0, line.find(','))));
+  return moments;
+}
+
 // A very short run of the 2D quick case (a few hundred steps).
 const char* kShort = "--case die2d_6000 --quick --set speedup.moments=[] --set run.snapshots=[] ";
 
@@ -90,11 +100,7 @@ TEST(Ch2Program, RestartKeepsEarlierSpeedupRows) {
   const Result resumed = run(args + " --set speedup.moments=[0.0002,0.0005] --set run.end_time=0.0006 "
                              "--restart " + out + "/checkpoint");
   ASSERT_EQ(resumed.code, 0) << resumed.output;
-  std::istringstream csv(bytes(fs::path(out) / "series" / "speedup.csv"));
-  std::string line;
-  std::vector<double> moments;
-  std::getline(csv, line);  // header
-  while (std::getline(csv, line)) moments.push_back(std::stod(line.substr(0, line.find(','))));
+  const std::vector<double> moments = speedup_moments(out);
   ASSERT_EQ(moments.size(), 2u) << bytes(fs::path(out) / "series" / "speedup.csv");
   EXPECT_NEAR(moments[0], 0.0002, 1e-6);  // the row of the first part (the step ends past it)
   EXPECT_NEAR(moments[1], 0.0005, 1e-6);
@@ -109,11 +115,7 @@ TEST(Ch2Program, RestartWithNewMomentsTimesThem) {
   const Result resumed = run(args + " --set speedup.moments=[0.0004] --set run.end_time=0.0005 "
                              "--restart " + out + "/checkpoint");
   ASSERT_EQ(resumed.code, 0) << resumed.output;
-  std::istringstream csv(bytes(fs::path(out) / "series" / "speedup.csv"));
-  std::string line;
-  std::vector<double> moments;
-  std::getline(csv, line);  // header
-  while (std::getline(csv, line)) moments.push_back(std::stod(line.substr(0, line.find(','))));
+  const std::vector<double> moments = speedup_moments(out);
   ASSERT_EQ(moments.size(), 3u) << bytes(fs::path(out) / "series" / "speedup.csv");
   EXPECT_NEAR(moments[2], 0.0004, 1e-6);
 }
