@@ -12,8 +12,9 @@
 #     2d     die2d_6000 from the committed CPU states at 0.0382, 0.0763, 0.130 s, 2 repetitions
 #     3d     die3d_20000 from <checkpoint> (.chk or .chk.gz) at its time <t>, 2 repetitions
 # Rows go to $OUT/ab_2d.txt, $OUT/ab_3d.txt (columns of series/speedup.csv, header last).
-# The row is timed at t + 1 µs; a baseline before 2026-12-20's resume_index (die_filling_run.cpp)
-# restarted from a checkpoint whose run timed moments of its own times none.
+# The row is timed at t + 1 µs. A baseline older than 0030fbf (resume_index, die_filling_run.cpp)
+# times nothing when restarted from the state of a run that timed moments of its own (the full3d
+# state); the 2D CPU states work with any revision.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 out=${OUT:-$PWD/runs/gpu-ab}
