@@ -38,21 +38,30 @@ void Progress::update(long long step, double time_s) {
     start_step_ = step;
     start_time_s_ = time_s;
   }
-  if ((++calls_ & 255u) != 0) return;
+  if (step - checked_step_ < 256) return;  // the clock every 256 steps, called per step or per chunk
+  checked_step_ = step;
   const auto now = std::chrono::steady_clock::now();
   const double since = std::chrono::duration<double>(now - last_report_).count();
   if (since < (terminal_ ? 0.5 : log_interval_s_)) return;
-  last_report_ = now;
   report(step, time_s, false);
 }
 
 void Progress::finish(long long step, double time_s) { report(step, time_s, true); }
 
+// A running line gives the rate and the ETA of the last interval (a run that slows down, as a
+// bed that packs, would otherwise show its faster past); the final line the whole run's.
 void Progress::report(long long step, double time_s, bool final) {
+  const auto now = std::chrono::steady_clock::now();
   const double wall = elapsed_s();
-  const double rate = wall > 0 ? double(step - std::max(start_step_, 0LL)) / wall : 0.0;
-  const double done = time_s - start_time_s_;
-  const double eta = done > 0 ? wall * (end_time_s_ - time_s) / done : NAN;
+  const bool whole = final || last_step_ < 0;
+  const double span = whole ? wall : std::chrono::duration<double>(now - last_report_).count();
+  const long long steps = step - (whole ? std::max(start_step_, 0LL) : last_step_);
+  const double done = time_s - (whole ? start_time_s_ : last_time_s_);
+  const double rate = span > 0 ? double(steps) / span : 0.0;
+  const double eta = done > 0 ? span * (end_time_s_ - time_s) / done : NAN;
+  last_report_ = now;
+  last_step_ = step;
+  last_time_s_ = time_s;
   char line[256];
   std::snprintf(line, sizeof line, "%s: step %lld  t = %.5g / %.5g s  %.3g steps/s  %s %s",
                 label_.c_str(), step, time_s, end_time_s_, rate, final ? "wall" : "ETA",
