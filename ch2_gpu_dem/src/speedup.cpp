@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 
 #include "gpu/gpu_dem.hpp"
 #include "pfdem/core/log.hpp"
@@ -58,10 +59,9 @@ void write_speedup_csv(const std::string& file, const std::vector<SpeedupRow>& r
   // GPU columns when any row has a GPU timing (a GPU run continued on a machine without one
   // keeps its earlier rows; its own rows have NaN there).
   const bool gpu = std::any_of(rows.begin(), rows.end(), [](const SpeedupRow& r) { return r.gpu; });
-  if (gpu)
-    for (const char* c : {"gpu_wall_s", "speedup_gpu", "motion_speedup_gpu",
-                          "gpu_particle_steps_per_s", "gpu_bytes_per_particle"})
-      columns.push_back(c);
+  constexpr const char* gpu_columns[] = {"gpu_wall_s", "speedup_gpu", "motion_speedup_gpu",
+                                          "gpu_particle_steps_per_s", "gpu_bytes_per_particle"};
+  if (gpu) columns.insert(columns.end(), std::begin(gpu_columns), std::end(gpu_columns));
   io::CsvWriter csv(file, columns);
   for (const auto& r : rows) {
     const double cpu_work = double(r.cpu_steps) * double(r.particles);
@@ -71,7 +71,7 @@ void write_speedup_csv(const std::string& file, const std::vector<SpeedupRow>& r
         r.cpu_wall_s, r.cpu_mt_wall_s, double(r.threads),
         100.0 * (r.cpu_wall_s - r.cpu_mt_wall_s) / r.cpu_mt_wall_s, r.cpu_wall_s / r.cpu_mt_wall_s,
         r.cpu_motion_s / r.cpu_mt_motion_s, cpu_work / r.cpu_wall_s, cpu_work / r.cpu_mt_wall_s};
-    if (gpu && !r.gpu) row.insert(row.end(), 5, std::nan(""));
+    if (gpu && !r.gpu) row.insert(row.end(), std::size(gpu_columns), std::nan(""));
     if (r.gpu) {
       const double per_step_cpu = r.cpu_wall_s / double(r.cpu_steps);
       const double per_step_gpu = r.gpu_wall_s / double(r.steps);
