@@ -107,13 +107,23 @@ case "$stage" in
     # does not profile (9e3 instead of 3.7e4 steps/s), so the case first runs to the moment without
     # it; then, from that run's final checkpoint, 1 µs further under ncu, whose speed-up row
     # profiles one rebuild + 16 steps (GpuDem::advance_profiled; --profile-from-start off).
+    # PFDEM_PROFILE_CASES holds case:moment, or case:moment:checkpoint (.chk or .chk.gz) to start
+    # from a stored state at that moment instead of running there.
     command -v ncu
     for spec in ${PFDEM_PROFILE_CASES:-die2d_60000:0.0575 die3d_20000:0.02454}; do
-      set -- ${spec/:/ }
+      set -- ${spec//:/ }
       folder=$runs/$1-ncu
-      timeout -s INT "${PFDEM_PROBE_SECONDS:-170}" $bin --case "$1" --sim gpu --threads "$threads" \
-        --set run.end_time="$2" --set "run.snapshots=[$2]" --set "speedup.moments=[]" \
-        --overwrite --out "$folder" || { echo "$1: run to $2 s stopped"; continue; }
+      if [ $# -ge 3 ]; then
+        mkdir -p "$folder/checkpoint"
+        case "$3" in
+          *.gz) gunzip -c "$3" > "$folder/checkpoint/latest.chk" ;;
+          *) cp "$3" "$folder/checkpoint/latest.chk" ;;
+        esac
+      else
+        timeout -s INT "${PFDEM_PROBE_SECONDS:-170}" $bin --case "$1" --sim gpu --threads "$threads" \
+          --set run.end_time="$2" --set "run.snapshots=[$2]" --set "speedup.moments=[]" \
+          --overwrite --out "$folder" || { echo "$1: run to $2 s stopped"; continue; }
+      fi
       moment=$(awk -v t="$2" 'BEGIN { printf "%.9g", t + 1e-6 }')
       end=$(awk -v t="$2" 'BEGIN { printf "%.9g", t + 2e-6 }')
       timeout -s INT 120 \
