@@ -9,6 +9,7 @@ Writes into RUN_FOLDER/figures/:
                                   with the walls at their current place
   <run.figure>_die_fill.png       mass of each species inside the die vs time
   table2_speedup.png              wall time per step of each simulator at each moment (if measured)
+  run_rate.png                    wall time per step along the run, and the contacts
 """
 import csv
 import math
@@ -138,6 +139,43 @@ def plot_speedup(run):
     return out
 
 
+def plot_run_rate(run):
+    """Wall time per step between rows of history.csv (rebuilds, outputs and the speed-up timings
+    inside each interval included), beside the contact count: where a run slows down, and whether
+    the contacts explain it. A restart starts its wall clock and rebuild count afresh; the
+    interval across it is left out."""
+    data = read_csv(run / "series" / "history.csv")
+    if len(data.get("t_s", [])) < 3:
+        return None
+    t, step, wall = data["t_s"], data["step"], data["wall_time_s"]
+    mid, per_step = [], []
+    for k in range(1, len(t)):
+        steps, seconds = step[k] - step[k - 1], wall[k] - wall[k - 1]
+        if steps > 0 and seconds > 0:
+            mid.append(0.5 * (t[k] + t[k - 1]))
+            per_step.append(seconds / steps * 1e6)
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    ax.plot(mid, per_step, ".-", color="tab:red", label="wall time per step")
+    ax.set_xlabel("t (s)")
+    ax.set_ylabel("wall time per step (µs)", color="tab:red")
+    ax.set_ylim(bottom=0)
+    ax.grid(alpha=0.3)
+    timed = run / "series" / "speedup.csv"  # the intervals that hold a speed-up timing spike
+    for n, moment in enumerate(read_csv(timed).get("moment_s", []) if timed.exists() else []):
+        ax.axvline(moment, color="grey", ls=":", lw=1, label="speed-up timing" if n == 0 else None)
+    ax.legend(loc="upper left", frameon=False)
+    contacts = ax.twinx()
+    contacts.plot(t, data["contacts"], color="tab:blue", lw=0.8)
+    contacts.set_ylabel("particle-particle contacts", color="tab:blue")
+    contacts.set_ylim(bottom=0)
+    ax.set_title(f"Run rate ({run.resolve().name})")
+    fig.tight_layout()
+    out = run / "figures" / "run_rate.png"
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+    return out
+
+
 def main():
     if len(sys.argv) != 2:
         sys.exit(__doc__)
@@ -147,7 +185,8 @@ def main():
     dim = len(case["domain"]["lo"])
     figname = case["run"]["figure"]
     (run / "figures").mkdir(exist_ok=True)
-    for out in (plot_snapshots(run, case, dim, figname), plot_die_fill(run, case, figname), plot_speedup(run)):
+    for out in (plot_snapshots(run, case, dim, figname), plot_die_fill(run, case, figname),
+                plot_speedup(run), plot_run_rate(run)):
         if out:
             print(f"wrote {out}")
 

@@ -21,6 +21,7 @@ SpeedupRow measure_speedup(const dem::DemSystem<Dim>& state, size_t contacts, lo
   row.particles = state.particles.size();
   row.contacts = contacts;
   row.threads = threads;
+  size_t listed_pairs = 0;  // the step's work beside the contacts: every listed pair is tested
   auto time_one = [&](int n_threads, double& wall, double& motion) {
     dem::DemSystem<Dim> copy = state;
     copy.timers = {};
@@ -30,6 +31,7 @@ SpeedupRow measure_speedup(const dem::DemSystem<Dim>& state, size_t contacts, lo
     copy.advance(cpu_steps, pool);
     wall = watch.seconds();
     motion = copy.timers.total("motion");
+    listed_pairs = copy.counters().listed_pairs;
   };
   time_one(1, row.cpu_wall_s, row.cpu_motion_s);
   time_one(threads, row.cpu_mt_wall_s, row.cpu_mt_motion_s);
@@ -43,8 +45,9 @@ SpeedupRow measure_speedup(const dem::DemSystem<Dim>& state, size_t contacts, lo
     row.gpu_bytes = gpu.device_bytes();
     row.gpu = true;
   }
-  log::info("speed-up at t = {} s: cpu {} s and cpu-mt ({} threads) {} s for {} steps{}", row.moment_s,
-            row.cpu_wall_s, threads, row.cpu_mt_wall_s, cpu_steps,
+  log::info("speed-up at t = {} s ({} contacts, {} listed pairs): cpu {} s and cpu-mt ({} threads) "
+            "{} s for {} steps{}", row.moment_s, contacts, listed_pairs, row.cpu_wall_s, threads,
+            row.cpu_mt_wall_s, cpu_steps,
             row.gpu ? format(", gpu {} s for {} steps ({} bytes of GPU memory)", row.gpu_wall_s,
                              steps, row.gpu_bytes)
                     : std::string());
