@@ -504,7 +504,7 @@ __global__ void __launch_bounds__(kBlock) gather_and_integrate(const DeviceView<
   const Angular<Dim> torque = tw + rs * arm;
   Vec<Dim> x = V.x[c][s], v = V.v[c][s];
   Angular<Dim> w = V.w[c][s];
-  V.integrator.update<Dim>(mass, V.inertia[s], f, torque, x, v, w);
+  V.integrator.template update<Dim>(mass, V.inertia[s], f, torque, x, v, w);
   V.force[s] = f;
   V.x[1 - c][s] = x;
   V.v[1 - c][s] = v;
@@ -548,7 +548,7 @@ __global__ void motion_only(const DeviceView<Dim>* view, int c) {
   if (s >= V.n) return;
   Vec<Dim> x = V.x[c][s], v = V.v[c][s];
   Angular<Dim> w = V.w[c][s];
-  V.integrator.update<Dim>(V.mass[s], V.inertia[s], V.force[s], zero_angular<Dim>(), x, v, w);
+  V.integrator.template update<Dim>(V.mass[s], V.inertia[s], V.force[s], zero_angular<Dim>(), x, v, w);
   V.x[1 - c][s] = x;
   V.v[1 - c][s] = v;
   V.w[1 - c][s] = w;
