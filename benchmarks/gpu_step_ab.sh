@@ -5,13 +5,15 @@
 #   scripts/vendor_headers.sh                 # third_party/, if missing
 # then on the GPU machine, with carry ["third_party", "gpu_baseline"], all in ONE call (a later
 # call that carries gpu_baseline again replaces the baseline's build there):
-#   benchmarks/gpu_step_ab.sh build tests 2d [3d <checkpoint> <t>]
+#   benchmarks/gpu_step_ab.sh build tests 2d [3d <checkpoint> <t>] [at <case> <checkpoint> <t>]
 #   e.g. 3d ch2_gpu_dem/results/h200_2026-12-20/die3d_20000_full/t0.1222.chk.gz 0.1222
 #     build  both trees (this one in build/gpu, the baseline in gpu_baseline/build)
 #     tests  ctest -L gpu on this tree
 #     2d     die2d_6000 from the committed CPU states at 0.0382, 0.0763, 0.130 s, 2 repetitions
 #     3d     die3d_20000 from <checkpoint> (.chk or .chk.gz) at its time <t>, 2 repetitions
-# Rows go to $OUT/ab_2d.txt, $OUT/ab_3d.txt (columns of series/speedup.csv, header last).
+#     at     the same for any <case> (e.g. die2d_60000 from its packed state)
+# Rows go to $OUT/ab_2d.txt, $OUT/ab_3d.txt, $OUT/ab_<case>.txt (columns of series/speedup.csv,
+# header last in ab_2d.txt).
 # The row is timed at t + 1 µs. A baseline older than 0030fbf (resume_index, die_filling_run.cpp)
 # times nothing when restarted from the state of a run that timed moments of its own (the full3d
 # state); the 2D CPU states work with any revision.
@@ -69,13 +71,20 @@ while [ $# -gt 0 ]; do
       done
       head -1 runs/gpu-ab/die2d_6000_0.130_new_1/series/speedup.csv >> "$out/ab_2d.txt"
       ;;
-    3d)
+    3d | at)
       mkdir -p runs/gpu-ab
-      state=${1:?3d <checkpoint> <t>}
-      case "$state" in *.gz) gunzip -c "$state" > runs/gpu-ab/3d.chk; state=runs/gpu-ab/3d.chk ;; esac
-      bench die3d_20000 "$state" "${2:?3d <checkpoint> <t>}" "$out/ab_3d.txt"
+      case_name=die3d_20000 result=$out/ab_3d.txt
+      if [ "$action" = at ]; then
+        case_name=${1:?at <case> <checkpoint> <t>} result=$out/ab_$1.txt
+        shift
+      fi
+      state=${1:?$action [<case>] <checkpoint> <t>}
+      case "$state" in
+        *.gz) gunzip -c "$state" > "runs/gpu-ab/$case_name.chk"; state=runs/gpu-ab/$case_name.chk ;;
+      esac
+      bench "$case_name" "$state" "${2:?$action [<case>] <checkpoint> <t>}" "$result"
       shift 2
       ;;
-    *) echo "unknown action '$action' (prepare <rev> | build | tests | 2d | 3d <checkpoint> <t>)" >&2; exit 2 ;;
+    *) echo "unknown action '$action' (prepare <rev> | build | tests | 2d | 3d <checkpoint> <t> | at <case> <checkpoint> <t>)" >&2; exit 2 ;;
   esac
 done
