@@ -9,7 +9,9 @@ Writes into RUN_FOLDER/figures/:
                                   with the walls at their current place
   <run.figure>_die_fill.png       mass of each species inside the die vs time
   table2_speedup.png              wall time per step of each simulator at each moment (if measured)
-  run_rate.png                    wall time per step along the run, and the contacts
+  run_rate.png                    wall time per step along the run, and the contacts, with the
+                                  fit wall time per step = a + b × contacts (printed too, with the
+                                  fits of each half of the run)
 """
 import csv
 import math
@@ -21,6 +23,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
 from matplotlib.collections import EllipseCollection  # noqa: E402
 
 
@@ -139,6 +142,24 @@ def plot_speedup(run):
     return out
 
 
+def step_cost_fit(contacts, per_step):
+    """Least squares per_step ≈ a + b × contacts over the intervals (None below 4 intervals or
+    without a spread of contacts): a the step without contacts, b the cost of one contact."""
+    if len(contacts) < 4 or max(contacts) == min(contacts):
+        return None
+    x, y = np.asarray(contacts, float), np.asarray(per_step, float)
+    slope, intercept = np.polyfit(x, y, 1)
+    relative = (intercept + slope * x - y) / y
+    return intercept, slope, np.corrcoef(x, y)[0, 1], np.sqrt(np.mean(relative ** 2))
+
+
+def describe_fit(fit):
+    intercept, slope, correlation, scatter = fit
+    sign = "+" if slope >= 0 else "−"
+    return (f"wall time per step ≈ {intercept:.3g} µs {sign} {abs(slope) * 1e3:.3g} ns × contacts "
+            f"(correlation {correlation:.2f}, rms scatter {100 * scatter:.0f} %)")
+
+
 def plot_run_rate(run):
     """Wall time per step between rows of history.csv (rebuilds, outputs and the speed-up timings
     inside each interval included), beside the contact count: where a run slows down, and whether
@@ -148,20 +169,35 @@ def plot_run_rate(run):
     if len(data.get("t_s", [])) < 3:
         return None
     t, step, wall = data["t_s"], data["step"], data["wall_time_s"]
+    timed = run / "series" / "speedup.csv"  # the intervals that hold a speed-up timing spike
+    moments = read_csv(timed).get("moment_s", []) if timed.exists() else []
     mid, per_step = [], []
+    fitted = []  # (mid, µs per step, mean contacts) of the intervals without a speed-up timing
     for k in range(1, len(t)):
         steps, seconds = step[k] - step[k - 1], wall[k] - wall[k - 1]
         if steps > 0 and seconds > 0:
             mid.append(0.5 * (t[k] + t[k - 1]))
             per_step.append(seconds / steps * 1e6)
+            if not any(t[k - 1] <= m <= t[k] for m in moments):
+                fitted.append((mid[-1], per_step[-1],
+                               0.5 * (data["contacts"][k] + data["contacts"][k - 1])))
+    def fit_of(part):
+        return step_cost_fit([c for _, _, c in part], [u for _, u, _ in part])
+
+    fit = fit_of(fitted)  # written on the figure; printed with each half's
+    half = len(fitted) // 2
+    for label, part in (("whole run", fitted), ("first half", fitted[:half]),
+                        ("second half", fitted[half:])):
+        if part_fit := fit_of(part):
+            print(f"run rate, {label} (t {part[0][0]:.4g}–{part[-1][0]:.4g} s, speed-up "
+                  f"timings left out): {describe_fit(part_fit)}")
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
     ax.plot(mid, per_step, ".-", color="tab:red", label="wall time per step")
     ax.set_xlabel("t (s)")
     ax.set_ylabel("wall time per step (µs)", color="tab:red")
     ax.set_ylim(bottom=0)
     ax.grid(alpha=0.3)
-    timed = run / "series" / "speedup.csv"  # the intervals that hold a speed-up timing spike
-    for n, moment in enumerate(read_csv(timed).get("moment_s", []) if timed.exists() else []):
+    for n, moment in enumerate(moments):
         ax.axvline(moment, color="grey", ls=":", lw=1, label="speed-up timing" if n == 0 else None)
     ax.legend(loc="upper left", frameon=False)
     contacts = ax.twinx()
@@ -169,6 +205,9 @@ def plot_run_rate(run):
     contacts.set_ylabel("particle-particle contacts", color="tab:blue")
     contacts.set_ylim(bottom=0)
     ax.set_title(f"Run rate ({run.resolve().name})")
+    if fit:
+        ax.text(0.01, 0.01, describe_fit(fit), transform=ax.transAxes, fontsize=7.5,
+                va="bottom")
     fig.tight_layout()
     out = run / "figures" / "run_rate.png"
     fig.savefig(out, dpi=110)
