@@ -163,8 +163,8 @@ def describe_fit(fit):
 def plot_run_rate(run):
     """Wall time per step between rows of history.csv (rebuilds, outputs and the speed-up timings
     inside each interval included), beside the contact count: where a run slows down, and whether
-    the contacts explain it. A restart starts its wall clock and rebuild count afresh; the
-    interval across it is left out."""
+    the contacts explain it, with the least-squares line a + b × contacts (step_cost_fit). A
+    restart starts its wall clock and rebuild count afresh; the interval across it is left out."""
     data = read_csv(run / "series" / "history.csv")
     if len(data.get("t_s", [])) < 3:
         return None
@@ -181,6 +181,7 @@ def plot_run_rate(run):
             if not any(t[k - 1] <= m <= t[k] for m in moments):
                 fitted.append((mid[-1], per_step[-1],
                                0.5 * (data["contacts"][k] + data["contacts"][k - 1])))
+
     def fit_of(part):
         return step_cost_fit([c for _, _, c in part], [u for _, u, _ in part])
 
