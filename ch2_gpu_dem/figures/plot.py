@@ -171,19 +171,15 @@ def plot_run_rate(run):
     t, step, wall = data["t_s"], data["step"], data["wall_time_s"]
     timed = run / "series" / "speedup.csv"  # the intervals that hold a speed-up timing spike
     moments = read_csv(timed).get("moment_s", []) if timed.exists() else []
-    mid, per_step = [], []
-    fitted = []  # (mid, µs per step, mean contacts) of the intervals without a speed-up timing
-    for k in range(1, len(t)):
-        steps, seconds = step[k] - step[k - 1], wall[k] - wall[k - 1]
-        if steps > 0 and seconds > 0:
-            mid.append(0.5 * (t[k] + t[k - 1]))
-            per_step.append(seconds / steps * 1e6)
-            if not any(t[k - 1] <= m <= t[k] for m in moments):
-                fitted.append((mid[-1], per_step[-1],
-                               0.5 * (data["contacts"][k] + data["contacts"][k - 1])))
+    # (mid time, µs per step, mean contacts of its two rows, holds a speed-up timing)
+    intervals = [(0.5 * (t[k] + t[k - 1]), (wall[k] - wall[k - 1]) / (step[k] - step[k - 1]) * 1e6,
+                  0.5 * (data["contacts"][k] + data["contacts"][k - 1]),
+                  any(t[k - 1] <= m <= t[k] for m in moments))
+                 for k in range(1, len(t)) if step[k] > step[k - 1] and wall[k] > wall[k - 1]]
+    fitted = [i for i in intervals if not i[3]]
 
     def fit_of(part):
-        return step_cost_fit([c for _, _, c in part], [u for _, u, _ in part])
+        return step_cost_fit([i[2] for i in part], [i[1] for i in part])
 
     fit = fit_of(fitted)  # written on the figure; printed with each half's
     half = len(fitted) // 2
@@ -193,7 +189,8 @@ def plot_run_rate(run):
             print(f"run rate, {label} (t {part[0][0]:.4g}–{part[-1][0]:.4g} s, speed-up "
                   f"timings left out): {describe_fit(part_fit)}")
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
-    ax.plot(mid, per_step, ".-", color="tab:red", label="wall time per step")
+    ax.plot([i[0] for i in intervals], [i[1] for i in intervals], ".-", color="tab:red",
+            label="wall time per step")
     ax.set_xlabel("t (s)")
     ax.set_ylabel("wall time per step (µs)", color="tab:red")
     ax.set_ylim(bottom=0)
