@@ -107,6 +107,7 @@ case "$stage" in
     # does not profile (9e3 instead of 3.7e4 steps/s), so the case first runs to the moment without
     # it; then, from that run's final checkpoint, 1 µs further under ncu, whose speed-up row
     # profiles one rebuild + 16 steps (GpuDem::advance_profiled; --profile-from-start off).
+    # --clock-control none: the clocks stay as the timed runs see them (device METHOD.md).
     # PFDEM_PROFILE_CASES holds case:moment, or case:moment:checkpoint (.chk or .chk.gz) to start
     # from a stored state at that moment instead of running there.
     command -v ncu
@@ -127,7 +128,7 @@ case "$stage" in
       moment=$(awk -v t="$2" 'BEGIN { printf "%.9g", t + 1e-6 }')
       end=$(awk -v t="$2" 'BEGIN { printf "%.9g", t + 2e-6 }')
       timeout -s INT 120 \
-        ncu --profile-from-start off --graph-profiling node --launch-count 40 \
+        ncu --clock-control none --profile-from-start off --graph-profiling node --launch-count 40 \
           --section SpeedOfLight --section MemoryWorkloadAnalysis --section Occupancy \
           --section LaunchStats --csv --page details \
           $bin --case "$1" --sim gpu --threads "$threads" --bench 1000 --bench-cpu-steps 20 \
@@ -141,7 +142,7 @@ case "$stage" in
     # 16 steps; the quick case is short enough to run to the moment under ncu
     command -v ncu
     timeout -s INT 200 \
-      ncu --profile-from-start off --graph-profiling node --launch-count 40 \
+      ncu --clock-control none --profile-from-start off --graph-profiling node --launch-count 40 \
         --section SpeedOfLight --section MemoryWorkloadAnalysis --section Occupancy \
         --section LaunchStats --csv --page details \
         $bin --case die2d_6000 --quick --sim gpu --threads "$threads" --bench 1000 --bench-cpu-steps 20 \
