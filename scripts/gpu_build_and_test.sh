@@ -107,7 +107,8 @@ case "$stage" in
     # does not profile (9e3 instead of 3.7e4 steps/s), so the case first runs to the moment without
     # it; then, from that run's final checkpoint, 1 µs further under ncu, whose speed-up row
     # profiles one rebuild + 16 steps (GpuDem::advance_profiled; --profile-from-start off).
-    # --clock-control none: the clocks stay as the timed runs see them (device METHOD.md).
+    # --clock-control none: the clocks stay as the timed runs see them (device METHOD.md);
+    # WarpStateStats: why the warps stall. Table per kernel: benchmarks/ncu_summary.py <csv>.
     # PFDEM_PROFILE_CASES holds case:moment, or case:moment:checkpoint (.chk or .chk.gz) to start
     # from a stored state at that moment instead of running there.
     command -v ncu
@@ -130,7 +131,7 @@ case "$stage" in
       timeout -s INT 120 \
         ncu --clock-control none --profile-from-start off --graph-profiling node --launch-count 40 \
           --section SpeedOfLight --section MemoryWorkloadAnalysis --section Occupancy \
-          --section LaunchStats --csv --page details \
+          --section LaunchStats --section WarpStateStats --section SchedulerStats --csv --page details \
           $bin --case "$1" --sim gpu --threads "$threads" --bench 1000 --bench-cpu-steps 20 \
                --restart "$folder/checkpoint" --set run.end_time="$end" --set "run.snapshots=[$end]" \
                --set "speedup.moments=[$moment]" --out "$folder" > "$out/ncu_$1.csv" \
@@ -144,7 +145,7 @@ case "$stage" in
     timeout -s INT 200 \
       ncu --clock-control none --profile-from-start off --graph-profiling node --launch-count 40 \
         --section SpeedOfLight --section MemoryWorkloadAnalysis --section Occupancy \
-        --section LaunchStats --csv --page details \
+        --section LaunchStats --section WarpStateStats --section SchedulerStats --csv --page details \
         $bin --case die2d_6000 --quick --sim gpu --threads "$threads" --bench 1000 --bench-cpu-steps 20 \
              --set run.end_time=0.0382 --set "run.snapshots=[0.0382]" --set "speedup.moments=[0.0382]" \
              --overwrite --out $runs/die2d_6000-quick-ncu > "$out/ncu_die2d_6000_quick.csv" \

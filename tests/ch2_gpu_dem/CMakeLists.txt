@@ -37,3 +37,11 @@ add_executable(ch2_gpu_agreement_test gpu/gpu_agreement_test.cpp)
 target_link_libraries(ch2_gpu_agreement_test PRIVATE pfdem_ch2 GTest::gtest_main)
 pfdem_set_warnings(ch2_gpu_agreement_test)
 gtest_discover_tests(ch2_gpu_agreement_test PROPERTIES LABELS gpu DISCOVERY_TIMEOUT 60)
+
+# The Nsight Compute summary (benchmarks/ncu_summary.py) reproduces the committed H100 table of the
+# packed die2d_60000 step (docs/benchmarks.md, 2026-12-22) from the raw ncu CSV.
+add_test(NAME ch2.ncu_summary
+         COMMAND ${PFDEM_PYTHON} ${CMAKE_SOURCE_DIR}/benchmarks/ncu_summary.py
+                 ${CMAKE_SOURCE_DIR}/docs/gpu/h100_ncu_die2d_60000_2026-12-22.csv.gz)
+set_tests_properties(ch2.ncu_summary PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "`contact_forces` \\| 2431 \\| 5 \\| 83\\.6 µs \\| 0\\.33 \\(10 %\\)")

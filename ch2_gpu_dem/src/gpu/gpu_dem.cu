@@ -481,7 +481,11 @@ __global__ void __launch_bounds__(kBlock) gather_and_integrate(const DeviceView<
   uint32_t pair_contacts = 0;
   const uint32_t begin = V.start[s], end = V.start[s + 1];
   const uint32_t owned_end = begin + (V.pair_start[s + 1] - V.pair_start[s]);
-  constexpr uint32_t kBatch = 4;
+  // Entries loaded per batch. 3D lists are long (a large sphere has 13 entries on average, the
+  // longest list of a warp 17): 8 at a time made the packed die3d_20000 step 2.8 % faster on
+  // the H100 (16.68 -> 16.21 us), while the packed 2D die2d_60000 bed (5.2 entries per disc) was
+  // 0.5 % slower with 8 than with 4 (docs/benchmarks.md, 2026-12-22).
+  constexpr uint32_t kBatch = Dim == 3 ? 8 : 4;
   for (uint32_t e0 = begin; e0 < end; e0 += kBatch) {
     bool touch[kBatch];
     Vec<Dim> force[kBatch];
