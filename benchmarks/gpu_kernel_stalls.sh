@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# Where one kernel of the GPU step waits: Nsight Compute's warp-state statistics and its stall
+# samples per SASS instruction (SourceCounters), for one launch of the kernel in each tree that
+# benchmarks/gpu_step_ab.sh built ("new" is this tree; the others are its prepared ones), from a
+# stored state. On the GPU machine, after `gpu_step_ab.sh build` (same call or same warm machine):
+#   benchmarks/gpu_kernel_stalls.sh <kernel> <case> <checkpoint> <t> [<tree>...]
+#   e.g. contact_forces die2d_60000 <.../bench60000_latest.chk.gz> 0.151679 new base
+# <kernel>: a part of the kernel's name (contact_forces, gather_and_integrate). The launch
+# profiled is the fourth of that kernel after the rebuild that starts the profiled range
+# (GpuDem::advance_profiled), with the caches as the step leaves them (--cache-control none).
+# Writes to $OUT: stalls_<tree>.csv (the details page), stalls_<tree>_raw.csv (every metric
+# collected, the stall reasons among them), stalls_<tree>_source.csv (per
+# instruction, where this ncu prints the source page) and stalls_<tree>.sass (cuobjdump).
+# Summary: /usr/bin/python3 benchmarks/ncu_summary.py $OUT/stalls_<tree>.csv
+set -uo pipefail
+cd "$(dirname "$0")/.."
+out=${OUT:-$PWD/runs/gpu-stalls}
+mkdir -p "$out" runs/gpu-stalls
+kernel=${1:?<kernel> <case> <checkpoint> <t> [<tree>...]}
+case_name=${2:?case}
+state=${3:?checkpoint}
+moment_at=${4:?t}
+shift 4
+[ $# -gt 0 ] || set -- new
+case "$state" in
+  *.gz) gunzip -c "$state" > runs/gpu-stalls/state.chk; state=runs/gpu-stalls/state.chk ;;
+esac
+moment=$(awk -v t="$moment_at" 'BEGIN { printf "%.9g", t + 1e-6 }')
+end=$(awk -v t="$moment_at" 'BEGIN { printf "%.9g", t + 2e-6 }')
+for tree in "$@"; do
+  bin=build/gpu/bin/ch2_gpu_dem
+  [ "$tree" = new ] || bin=gpu_baseline/$tree/build/bin/ch2_gpu_dem
+  [ -x "$bin" ] || { echo "$tree: no $bin (run gpu_step_ab.sh build first)"; continue; }
+  report=runs/gpu-stalls/$tree
+  timeout -s INT 150 \
+    ncu --clock-control none --cache-control none --profile-from-start off --graph-profiling node \
+      -k "regex:$kernel" --launch-skip 3 --launch-count 1 \
+      --section SpeedOfLight --section Occupancy --section LaunchStats --section WarpStateStats \
+      --section SchedulerStats --section MemoryWorkloadAnalysis --section SourceCounters \
+      --import-source no -f -o "$report" \
+      $bin --case "$case_name" --sim gpu --threads "$(nproc)" --bench 1000 --bench-cpu-steps 20 \
+           --restart "$state" --set run.end_time="$end" --set "run.snapshots=[]" \
+           --set "speedup.moments=[$moment]" --out "runs/gpu-stalls/run_$tree" --overwrite \
+      > "runs/gpu-stalls/$tree.log" 2>&1 || { echo "$tree: ncu stopped"; tail -5 "runs/gpu-stalls/$tree.log"; }
+  [ -f "$report.ncu-rep" ] || continue
+  ncu -i "$report.ncu-rep" --csv --page details > "$out/stalls_$tree.csv"
+  ncu -i "$report.ncu-rep" --csv --page raw > "$out/stalls_${tree}_raw.csv"  # every metric, stalls included
+  ncu -i "$report.ncu-rep" --csv --page source --print-source sass > "$out/stalls_${tree}_source.csv" 2>&1 ||
+    echo "$tree: this ncu prints no source page"
+  cuobjdump -sass "$bin" 2>/dev/null |
+    awk -v k="$kernel" '/Function :/ { keep = index($0, k) > 0 } keep' > "$out/stalls_$tree.sass"
+  echo "$tree: $(grep -c . "$out/stalls_$tree.csv") detail rows, $(grep -c . "$out/stalls_${tree}_source.csv") source rows, $(grep -c . "$out/stalls_$tree.sass") SASS lines"
+done
