@@ -396,24 +396,32 @@ __global__ void set_reference(const DeviceView<Dim>* view, int c) {
 //    (contact_forces strides over its items: its grid is fixed when the graphs are captured,
 //    and the lists' lengths change at each rebuild.)
 template <int Dim, class Model>
-__global__ void __launch_bounds__(kBlock) contact_forces(const DeviceView<Dim>* view, Model law, int c) {
+__global__ void __launch_bounds__(kBlock) contact_forces(const DeviceView<Dim>* __restrict__ view,
+                                                         Model law, int c) {
   const DeviceView<Dim>& V = *view;
   const uint32_t pairs = V.owned_pairs, items = pairs + V.listed_walls;
   double worst = 0;
   dem::ContactResult<Dim> r;
+  // Each item loads all it reads first (the history into a copy), then runs the law on the
+  // copies, then stores: no store sits between two loads, so the compiler may issue every load
+  // of a contact at once instead of one after another between the law's steps (a latency-bound
+  // kernel: Nsight Compute, docs/benchmarks.md 2026-12-22). The view is __restrict__: the
+  // kernel never writes it, so its pointers need not be reloaded after each store.
   for (uint32_t i = blockIdx.x * blockDim.x + threadIdx.x; i < items; i += gridDim.x * blockDim.x) {
     if (i < pairs) {
       const uint32_t e = V.pair_entry[i];
-      const uint32_t s = V.owner[e], o = V.partner[e];
+      const uint32_t s = V.owner[e], o = V.partner[e], m = V.mirror[e];
       const double rs = V.radius[s], ro = V.radius[o];
       const dem::BodyState<Dim> b1{V.x[c][s], V.v[c][s], V.w[c][s], rs, V.mass[s]};
       const dem::BodyState<Dim> b2{V.x[c][o], V.v[c][o], V.w[c][o], ro, V.mass[o]};
-      const uint32_t pair = uint32_t(V.material[s]) * V.materials + uint32_t(V.material[o]);
-      const bool touch = dem::particle_contact(law, V.pair_material[pair], b1, b2,
-                                               V.integrator.dt, V.history[e], r);
+      const PairMaterial material =
+          V.pair_material[uint32_t(V.material[s]) * V.materials + uint32_t(V.material[o])];
+      ContactHistory<Dim> h = V.history[e];
+      const bool had_history = h.active();
+      const bool touch = dem::particle_contact(law, material, b1, b2, V.integrator.dt, h, r);
+      if (touch || had_history) V.history[e] = h;  // otherwise unchanged
       // Stored at both entries of the pair, the partner's with the force negated (exact), so
       // that each particle's gather reads its own list contiguously, with no mirror lookup.
-      const uint32_t m = V.mirror[e];
       V.touching[e] = touch;
       V.touching[m] = touch;
       if (touch) {
@@ -429,9 +437,13 @@ __global__ void __launch_bounds__(kBlock) contact_forces(const DeviceView<Dim>* 
       const WallGeometry<Dim>& wall = V.wall[V.wall_slot[k]];
       const double rs = V.radius[s];
       const dem::BodyState<Dim> self{V.x[c][s], V.v[c][s], V.w[c][s], rs, V.mass[s]};
-      const uint32_t pair = uint32_t(V.material[s]) * V.materials + uint32_t(wall.material);
-      const bool touch = dem::wall_contact(law, V.pair_material[pair], wall, V.time[c], self,
-                                           V.integrator.dt, V.wall_history[k], r);
+      const PairMaterial material =
+          V.pair_material[uint32_t(V.material[s]) * V.materials + uint32_t(wall.material)];
+      ContactHistory<Dim> h = V.wall_history[k];
+      const bool had_history = h.active();
+      const bool touch =
+          dem::wall_contact(law, material, wall, V.time[c], self, V.integrator.dt, h, r);
+      if (touch || had_history) V.wall_history[k] = h;
       V.wall_touching[k] = touch;
       if (touch) {
         V.wall_force[k] = r.force_on_1;
