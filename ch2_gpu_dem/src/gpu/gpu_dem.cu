@@ -385,6 +385,29 @@ __global__ void set_reference(const DeviceView<Dim>* view, int c) {
 
 // ---- the step ---------------------------------------------------------------------------
 
+// Takes values as the inputs of an empty asm statement (no instruction is emitted), so that
+// their loads are issued at this point: the compiler would otherwise sink them into the branch
+// that uses them, where they wait one memory latency more.
+__device__ inline void issue_here(double value) { asm volatile("" ::"d"(value)); }
+template <int Dim>
+__device__ inline void issue_here(const dem::BodyState<Dim>& b) {
+  for (int d = 0; d < Dim; ++d) issue_here(b.v[d]);
+  if constexpr (Dim == 2) {
+    issue_here(b.w);
+  } else {
+    for (int d = 0; d < Dim; ++d) issue_here(b.w[d]);
+  }
+  issue_here(b.mass);
+}
+__device__ inline void issue_here(const PairMaterial& m) {
+  issue_here(m.young_eff);
+  issue_here(m.shear_eff);
+  issue_here(m.friction);
+  issue_here(m.yield_pressure);
+  issue_here(m.normal_stiffness);
+  issue_here(m.restitution);
+}
+
 // A step is two kernels, the two phases of DemSystem::step_with:
 //  contact_forces, one thread per contact, over the work lists: first the owned pairs, each
 //    evaluated once, at the entry of its lower id (as DemSystem evaluates pair i < j), with that
@@ -417,6 +440,11 @@ __global__ void __launch_bounds__(kBlock) contact_forces(const DeviceView<Dim>* 
       const PairMaterial material =
           V.pair_material[uint32_t(V.material[s]) * V.materials + uint32_t(V.material[o])];
       ContactHistory<Dim> h = V.history[e];
+      // What only a touching pair needs is loaded before the touch test too: most listed pairs
+      // of a packed bed touch.
+      issue_here(b1);
+      issue_here(b2);
+      issue_here(material);
       const bool had_history = h.active();
       const bool touch = dem::particle_contact(law, material, b1, b2, V.integrator.dt, h, r);
       if (touch || had_history) V.history[e] = h;  // otherwise unchanged
