@@ -8,10 +8,12 @@
 # <kernel>: a part of the kernel's name (contact_forces, gather_and_integrate). The launch
 # profiled is the fourth of that kernel after the rebuild that starts the profiled range
 # (GpuDem::advance_profiled), with the caches as the step leaves them (--cache-control none).
-# Writes to $OUT: stalls_<tree>.csv (the details page), stalls_<tree>_raw.csv (every metric
-# collected, the stall reasons among them), stalls_<tree>_source.csv (per
-# instruction, where this ncu prints the source page) and stalls_<tree>.sass (cuobjdump).
-# Summary: /usr/bin/python3 benchmarks/ncu_summary.py $OUT/stalls_<tree>.csv
+# Writes $OUT/stalls_<kernel>.tar.gz (one file: the device machine returns few), holding per
+# tree <tree>.csv (the details page), <tree>_raw.csv (every metric collected, the stall reasons
+# among them), <tree>_source.csv (per SASS instruction: stall samples, executions) and
+# <tree>.sass (cuobjdump of the kernel's instantiations).
+# Summaries: /usr/bin/python3 benchmarks/ncu_summary.py <tree>.csv; the largest stall counts per
+# instruction: benchmarks/ncu_stalls.py <tree>_source.csv <tree>_raw.csv
 set -uo pipefail
 cd "$(dirname "$0")/.."
 out=${OUT:-$PWD/runs/gpu-stalls}
@@ -22,6 +24,8 @@ state=${3:?checkpoint}
 moment_at=${4:?t}
 shift 4
 [ $# -gt 0 ] || set -- new
+files=runs/gpu-stalls/$kernel
+rm -rf "$files" && mkdir -p "$files"
 case "$state" in
   *.gz) gunzip -c "$state" > runs/gpu-stalls/state.chk; state=runs/gpu-stalls/state.chk ;;
 esac
@@ -31,7 +35,7 @@ for tree in "$@"; do
   bin=build/gpu/bin/ch2_gpu_dem
   [ "$tree" = new ] || bin=gpu_baseline/$tree/build/bin/ch2_gpu_dem
   [ -x "$bin" ] || { echo "$tree: no $bin (run gpu_step_ab.sh build first)"; continue; }
-  report=runs/gpu-stalls/$tree
+  report=runs/gpu-stalls/${kernel}_$tree
   timeout -s INT 150 \
     ncu --clock-control none --cache-control none --profile-from-start off --graph-profiling node \
       -k "regex:$kernel" --launch-skip 3 --launch-count 1 \
@@ -41,13 +45,14 @@ for tree in "$@"; do
       $bin --case "$case_name" --sim gpu --threads "$(nproc)" --bench 1000 --bench-cpu-steps 20 \
            --restart "$state" --set run.end_time="$end" --set "run.snapshots=[]" \
            --set "speedup.moments=[$moment]" --out "runs/gpu-stalls/run_$tree" --overwrite \
-      > "runs/gpu-stalls/$tree.log" 2>&1 || { echo "$tree: ncu stopped"; tail -5 "runs/gpu-stalls/$tree.log"; }
+      > "$report.log" 2>&1 || { echo "$tree: ncu stopped"; tail -5 "$report.log"; }
   [ -f "$report.ncu-rep" ] || continue
-  ncu -i "$report.ncu-rep" --csv --page details > "$out/stalls_$tree.csv"
-  ncu -i "$report.ncu-rep" --csv --page raw > "$out/stalls_${tree}_raw.csv"  # every metric, stalls included
-  ncu -i "$report.ncu-rep" --csv --page source --print-source sass > "$out/stalls_${tree}_source.csv" 2>&1 ||
+  ncu -i "$report.ncu-rep" --csv --page details > "$files/$tree.csv"
+  ncu -i "$report.ncu-rep" --csv --page raw > "$files/${tree}_raw.csv"
+  ncu -i "$report.ncu-rep" --csv --page source --print-source sass > "$files/${tree}_source.csv" 2>&1 ||
     echo "$tree: this ncu prints no source page"
   cuobjdump -sass "$bin" 2>/dev/null |
-    awk -v k="$kernel" '/Function :/ { keep = index($0, k) > 0 } keep' > "$out/stalls_$tree.sass"
-  echo "$tree: $(grep -c . "$out/stalls_$tree.csv") detail rows, $(grep -c . "$out/stalls_${tree}_source.csv") source rows, $(grep -c . "$out/stalls_$tree.sass") SASS lines"
+    awk -v k="$kernel" '/Function :/ { keep = index($0, k) > 0 } keep' > "$files/$tree.sass"
+  echo "$tree: $(grep -c . "$files/$tree.csv") detail rows, $(grep -c . "$files/${tree}_source.csv") source rows, $(grep -c . "$files/$tree.sass") SASS lines"
 done
+tar czf "$out/stalls_$kernel.tar.gz" -C runs/gpu-stalls "$kernel"
