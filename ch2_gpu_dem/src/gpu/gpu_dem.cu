@@ -385,27 +385,16 @@ __global__ void set_reference(const DeviceView<Dim>* view, int c) {
 
 // ---- the step ---------------------------------------------------------------------------
 
-// Takes values as the inputs of an empty asm statement (no instruction is emitted), so that
-// their loads are issued at this point: the compiler would otherwise sink them into the branch
-// that uses them, where they wait one memory latency more.
-__device__ inline void issue_here(double value) { asm volatile("" ::"d"(value)); }
-template <int Dim>
-__device__ inline void issue_here(const dem::BodyState<Dim>& b) {
-  for (int d = 0; d < Dim; ++d) issue_here(b.v[d]);
-  if constexpr (Dim == 2) {
-    issue_here(b.w);
-  } else {
-    for (int d = 0; d < Dim; ++d) issue_here(b.w[d]);
-  }
-  issue_here(b.mass);
-}
-__device__ inline void issue_here(const PairMaterial& m) {
-  issue_here(m.young_eff);
-  issue_here(m.shear_eff);
-  issue_here(m.friction);
-  issue_here(m.yield_pressure);
-  issue_here(m.normal_stiffness);
-  issue_here(m.restitution);
+// Takes a value (doubles: a number, a vector, a body's state, a pair material) as the inputs of
+// an empty asm statement, so that its loads are issued at this point: the compiler would
+// otherwise sink them into the branch that uses them, where they wait one memory latency more.
+// No instruction is emitted.
+template <class T>
+__device__ inline void issue_here(const T& value) {
+  static_assert(sizeof(T) % sizeof(double) == 0, "a value made of doubles");
+  const double* part = reinterpret_cast<const double*>(&value);
+#pragma unroll
+  for (size_t k = 0; k < sizeof(T) / sizeof(double); ++k) asm volatile("" ::"d"(part[k]));
 }
 
 // A step is two kernels, the two phases of DemSystem::step_with:
@@ -493,11 +482,20 @@ __global__ void __launch_bounds__(kBlock) contact_forces(const DeviceView<Dim>* 
 // (an untouched entry's stale force is loaded and not used), so they are in flight together:
 // a thread per particle waits for a few loads, not for a chain of them per entry.
 template <int Dim>
-__global__ void __launch_bounds__(kBlock) gather_and_integrate(const DeviceView<Dim>* view, int c) {
+__global__ void __launch_bounds__(kBlock) gather_and_integrate(const DeviceView<Dim>* __restrict__ view,
+                                                               int c) {
   const DeviceView<Dim>& V = *view;
   const uint32_t s = blockIdx.x * blockDim.x + threadIdx.x;
   if (s >= V.n) return;
-  const double rs = V.radius[s], mass = V.mass[s];
+  const double rs = V.radius[s], mass = V.mass[s], inertia = V.inertia[s];
+  // The state is loaded with the first loads, not after the sums: its loads are then in flight
+  // with the others instead of one memory latency after them.
+  Vec<Dim> x = V.x[c][s], v = V.v[c][s];
+  Angular<Dim> w = V.w[c][s];
+  issue_here(x);
+  issue_here(v);
+  issue_here(w);
+  issue_here(inertia);
 
   // Empty slots read 0: the rebuild clears every flag, and only listed slots are written.
   Vec<Dim> fw = Vec<Dim>::Zero();
@@ -546,9 +544,7 @@ __global__ void __launch_bounds__(kBlock) gather_and_integrate(const DeviceView<
     }
   }
   const Angular<Dim> torque = tw + rs * arm;
-  Vec<Dim> x = V.x[c][s], v = V.v[c][s];
-  Angular<Dim> w = V.w[c][s];
-  V.integrator.template update<Dim>(mass, V.inertia[s], f, torque, x, v, w);
+  V.integrator.template update<Dim>(mass, inertia, f, torque, x, v, w);
   V.force[s] = f;
   V.x[1 - c][s] = x;
   V.v[1 - c][s] = v;
