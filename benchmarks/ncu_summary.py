@@ -29,7 +29,7 @@ COLUMNS = {  # summary column: ncu metric name (units as ncu writes them in --cs
 
 # The names a reader knows: the pfdem kernel, or CUB's kernel without its template arguments.
 KNOWN = re.compile(r'(contact_forces|gather_and_integrate|check_state|fill_neighbours|count_neighbours|'
-                   r'link_mirrors|cell_keys|cell_ranges|position_of_id|set_reference|motion_only|'
+                   r'link_mirrors|pair_items|cell_keys|cell_ranges|position_of_id|set_reference|motion_only|'
                    r'diagnostics|sum_partials|Device\w+Kernel|gather)')
 
 

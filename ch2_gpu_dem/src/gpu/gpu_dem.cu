@@ -123,10 +123,16 @@ struct Monitor {
 };
 enum Flag : int { non_finite = 1, out_of_domain = 2, wall_slots_full = 4, asymmetric_list = 8 };
 
+// A pair in the work list of contact_forces: its entry in the lower id's list, the two particles
+// and the pair's entry in the partner's list (all a thread needs to find, in one load).
+struct alignas(16) PairItem {  // one 16-byte load
+  uint32_t entry, owner, partner, mirror;
+};
+
 template <int Dim>
 struct DeviceView {
   uint32_t n = 0, materials = 0, walls = 0;
-  uint32_t owned_pairs = 0, listed_walls = 0;  // lengths of the work lists pair_entry, wall_entry
+  uint32_t owned_pairs = 0, listed_walls = 0;  // lengths of the work lists pair_item, wall_entry
   uint32_t* id = nullptr;
   Vec<Dim>* x[2] = {};
   Vec<Dim>* v[2] = {};
@@ -139,18 +145,17 @@ struct DeviceView {
   uint32_t* start = nullptr;
   uint32_t* partner = nullptr;
   ContactHistory<Dim>* history = nullptr;
-  // Per list entry: the particle whose list it is, the same pair's entry in the partner's list,
-  // and the pair's force on that particle, its lever term and whether it touches in this step
-  // (written at both entries by the thread of the pair's lower id).
+  // Per list entry: the particle whose list it is, and the pair's force on that particle, its
+  // lever term and whether it touches in this step (written at both entries by the thread of
+  // the pair's lower id).
   uint32_t* owner = nullptr;
-  uint32_t* mirror = nullptr;
   Vec<Dim>* pair_force = nullptr;
   Angular<Dim>* pair_arm = nullptr;
   uint8_t* touching = nullptr;
-  // Per particle (n + 1, exclusive scan): where its owned pairs start in pair_entry; the first
+  // Per particle (n + 1, exclusive scan): where its owned pairs start in pair_item; the first
   // pair_start[s + 1] − pair_start[s] entries of its list are the pairs it owns.
   uint32_t* pair_start = nullptr;
-  uint32_t* pair_entry = nullptr;  // [owned_pairs]: list entry of each pair, at its lower id
+  PairItem* pair_item = nullptr;   // [owned_pairs]: each pair once, at its lower id
   uint32_t* wall_entry = nullptr;  // [listed_walls]: s × kMaxWallSlots + slot, occupied slots
   // Per wall slot [n × kMaxWallSlots], −1: empty; its history, and in each step the wall's force
   // on the particle, its lever term and whether it touches.
@@ -320,8 +325,8 @@ __global__ void count_neighbours(const DeviceView<Dim>* view, int c, uint32_t* c
 
 // Fills each list, orders it by partner id, carries the histories over from the old list of
 // the same particle (found through old_position[id], its partners' ids through old_id) and
-// writes the particle's items of the work lists of contact_forces: its owned entries (the head
-// of the ordered list) and its occupied wall slots (wall_start: scan of the slot counts).
+// writes the particle's items of the wall work list of contact_forces: its occupied wall slots
+// (wall_start: scan of the slot counts). Its pairs are listed by pair_items.
 template <int Dim>
 __global__ void fill_neighbours(const DeviceView<Dim>* view, int c, const uint32_t* old_position,
                                 const uint32_t* old_start, const uint32_t* old_partner,
@@ -352,15 +357,15 @@ __global__ void fill_neighbours(const DeviceView<Dim>* view, int c, const uint32
     const bool kept = a < a_end && list_key(p, old_id[old_partner[a]], V.n) == key;
     V.history[e] = kept ? old_history[a] : ContactHistory<Dim>{};
   }
-  const uint32_t pairs = V.pair_start[s], owned = V.pair_start[s + 1] - pairs;
-  for (uint32_t k = 0; k < owned; ++k) V.pair_entry[pairs + k] = begin + k;
   const uint32_t slots = wall_start[s], used = wall_start[s + 1] - slots;
   for (uint32_t j = 0; j < used; ++j) V.wall_entry[slots + j] = s * kMaxWallSlots + j;
 }
 
-// mirror[e]: where the pair of entry e sits in the partner's list (lists are short: a scan).
+// The pair work list of contact_forces: for each entry a particle owns (the head of its ordered
+// list, pair_start), its item, with the entry where the same pair sits in the partner's list
+// (lists are short: a scan).
 template <int Dim>
-__global__ void link_mirrors(const DeviceView<Dim>* view, uint32_t entries) {
+__global__ void pair_items(const DeviceView<Dim>* view, uint32_t entries) {
   const DeviceView<Dim>& V = *view;
   const uint32_t e = blockIdx.x * blockDim.x + threadIdx.x;
   if (e >= entries) return;
@@ -373,7 +378,8 @@ __global__ void link_mirrors(const DeviceView<Dim>* view, uint32_t entries) {
     V.monitor->particle = int(V.id[s]);
     m = e;
   }
-  V.mirror[e] = m;
+  const uint32_t rank = e - V.start[s], first = V.pair_start[s];
+  if (rank < V.pair_start[s + 1] - first) V.pair_item[first + rank] = PairItem{e, s, o, m};
 }
 
 template <int Dim>
@@ -421,8 +427,8 @@ __global__ void __launch_bounds__(kBlock) contact_forces(const DeviceView<Dim>* 
   // kernel never writes it, so its pointers need not be reloaded after each store.
   for (uint32_t i = blockIdx.x * blockDim.x + threadIdx.x; i < items; i += gridDim.x * blockDim.x) {
     if (i < pairs) {
-      const uint32_t e = V.pair_entry[i];
-      const uint32_t s = V.owner[e], o = V.partner[e], m = V.mirror[e];
+      const PairItem item = V.pair_item[i];
+      const uint32_t e = item.entry, s = item.owner, o = item.partner, m = item.mirror;
       const double rs = V.radius[s], ro = V.radius[o];
       const dem::BodyState<Dim> b1{V.x[c][s], V.v[c][s], V.w[c][s], rs, V.mass[s]};
       const dem::BodyState<Dim> b2{V.x[c][o], V.v[c][o], V.w[c][o], ro, V.mass[o]};
@@ -713,12 +719,13 @@ struct GpuDem<Dim>::Impl {
   Buffer<int32_t> material, scratch_int, wall_slot, scratch_slot;
   Buffer<uint32_t> start, partner, start_prev, partner_prev, count, contacts;
   Buffer<ContactHistory<Dim>> history, history_prev, wall_history, scratch_wall_history;
-  Buffer<uint32_t> owner, mirror;
+  Buffer<uint32_t> owner;
   Buffer<VecD> pair_force, wall_force;
   Buffer<AngD> pair_arm, wall_arm;
   Buffer<uint8_t> touching, wall_touching;
   // The work lists of contact_forces and the counts and scans that place them.
-  Buffer<uint32_t> owned_count, pair_start, pair_entry, wall_count, wall_start, wall_entry;
+  Buffer<uint32_t> owned_count, pair_start, wall_count, wall_start, wall_entry;
+  Buffer<PairItem> pair_item;
   Buffer<PairMaterial> pair_material;
   Buffer<WallGeometry<Dim>> wall;
   Buffer<double> time_buffer;
@@ -914,12 +921,11 @@ struct GpuDem<Dim>::Impl {
     view.partner = partner.get();
     view.history = history.get();
     view.owner = owner.get();
-    view.mirror = mirror.get();
     view.pair_force = pair_force.get();
     view.pair_arm = pair_arm.get();
     view.touching = touching.get();
     view.pair_start = pair_start.get();
-    view.pair_entry = pair_entry.get();
+    view.pair_item = pair_item.get();
     view.wall_entry = wall_entry.get();
     view.wall_slot = wall_slot.get();
     view.wall_history = wall_history.get();
@@ -1024,16 +1030,15 @@ struct GpuDem<Dim>::Impl {
     partner.reserve(entries);
     history.reserve(entries);
     owner.reserve(entries);
-    mirror.reserve(entries);
     pair_force.reserve(entries);
     pair_arm.reserve(entries);
     touching.reserve(entries);
-    pair_entry.reserve(totals.owned_pairs);
+    pair_item.reserve(totals.owned_pairs);
     refresh_view();
     fill_neighbours<Dim><<<blocks(n), kBlock, 0, stream>>>(
         d_view.get(), cur, position_prev.get(), start_prev.get(), partner_prev.get(), id_prev.get(),
         history_prev.get(), wall_start.get());
-    if (entries > 0) link_mirrors<Dim><<<blocks(entries), kBlock, 0, stream>>>(d_view.get(), entries);
+    if (entries > 0) pair_items<Dim><<<blocks(entries), kBlock, 0, stream>>>(d_view.get(), entries);
     set_reference<Dim><<<blocks(n), kBlock, 0, stream>>>(d_view.get(), cur);
     // The slots were rebuilt: clear their flags, so that empty slots read "not touching".
     PFDEM_CUDA(cudaMemsetAsync(wall_touching.get(), 0, size_t(n) * kMaxWallSlots, stream));
@@ -1330,8 +1335,8 @@ size_t GpuDem<Dim>::device_bytes() const {
                    I.material.bytes(), I.scratch_int.bytes(), I.wall_slot.bytes(), I.scratch_slot.bytes(),
                    I.start.bytes(), I.partner.bytes(), I.start_prev.bytes(), I.partner_prev.bytes(),
                    I.count.bytes(), I.contacts.bytes(), I.history.bytes(), I.history_prev.bytes(),
-                   I.owner.bytes(), I.mirror.bytes(), I.pair_force.bytes(), I.pair_arm.bytes(),
-                   I.touching.bytes(), I.owned_count.bytes(), I.pair_start.bytes(), I.pair_entry.bytes(),
+                   I.owner.bytes(), I.pair_force.bytes(), I.pair_arm.bytes(),
+                   I.touching.bytes(), I.owned_count.bytes(), I.pair_start.bytes(), I.pair_item.bytes(),
                    I.wall_count.bytes(), I.wall_start.bytes(), I.wall_entry.bytes(), I.wall_force.bytes(),
                    I.wall_arm.bytes(), I.wall_touching.bytes(), I.wall_history.bytes(),
                    I.scratch_wall_history.bytes(), I.keys.bytes(),
