@@ -15,8 +15,9 @@
 //    there are too few threads to hide it (measured: ~29 µs a step at 6000 discs, any N, with
 //    everything per particle; ~16 µs with the pairs per entry but the walls still per particle).
 //  - contact_forces runs over compact work lists made at each rebuild: the entries a particle
-//    owns (partner with a larger id: the head of its list) and its occupied wall slots, found by
-//    per-particle counts and exclusive scans. No thread idles on a pair's second entry or on an
+//    owns (partner with a larger id: the head of its list), as items that also name both
+//    particles and the partner's entry, and its occupied wall slots, found by per-particle
+//    counts and exclusive scans. No thread idles on a pair's second entry or on an
 //    empty slot, and the host knows both list lengths from the scans' totals.
 //  - Each list is ordered by partner id: first the partners with a larger id, then the smaller
 //    ones, both ascending, which is the order in which DemSystem sums a particle's pair forces.
@@ -422,9 +423,10 @@ __global__ void __launch_bounds__(kBlock) contact_forces(const DeviceView<Dim>* 
   dem::ContactResult<Dim> r;
   // Each item loads all it reads first (the history into a copy), then runs the law on the
   // copies, then stores: no store sits between two loads, so the compiler may issue every load
-  // of a contact at once instead of one after another between the law's steps (a latency-bound
-  // kernel: Nsight Compute, docs/benchmarks.md 2026-12-22). The view is __restrict__: the
-  // kernel never writes it, so its pointers need not be reloaded after each store.
+  // of a contact at once instead of one after another between the law's steps. The kernel waits
+  // on memory latency, not bandwidth: this made the packed die2d_60000 step 87 → 37 µs on the
+  // H100 (docs/benchmarks.md, 2026-12-22 session 18). The view is __restrict__: the kernel
+  // never writes it, so its pointers need not be reloaded after each store.
   for (uint32_t i = blockIdx.x * blockDim.x + threadIdx.x; i < items; i += gridDim.x * blockDim.x) {
     if (i < pairs) {
       const PairItem item = V.pair_item[i];
