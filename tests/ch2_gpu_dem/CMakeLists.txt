@@ -45,3 +45,14 @@ add_test(NAME ch2.ncu_summary
                  ${CMAKE_SOURCE_DIR}/docs/gpu/h100_ncu_die2d_60000_2026-12-22.csv.gz)
 set_tests_properties(ch2.ncu_summary PROPERTIES LABELS unit
   PASS_REGULAR_EXPRESSION "`contact_forces` \\| 2431 \\| 5 \\| 83\\.6 µs \\| 0\\.33 \\(10 %\\)")
+
+# The stall summary (benchmarks/ncu_stalls.py) reproduces the committed H100 reading of the
+# load-first contact kernel (docs/gpu/h100_stalls_2026-12-22.txt): 14.13 warp cycles an issued
+# instruction waiting on loads, and the instruction that waits most.
+add_test(NAME ch2.ncu_stalls
+         COMMAND ${PFDEM_PYTHON} ${CMAKE_SOURCE_DIR}/benchmarks/ncu_stalls.py
+                 ${CMAKE_SOURCE_DIR}/docs/gpu/h100_stalls_2026-12-22_die2d_60000_contact_forces_new_source.csv.gz
+                 ${CMAKE_SOURCE_DIR}/docs/gpu/h100_stalls_2026-12-22_die2d_60000_contact_forces_new_raw.csv.gz
+                 --top 3)
+set_tests_properties(ch2.ncu_stalls PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "long_scoreboard +14\\.13.*15\\.4 %  #1063 ")
