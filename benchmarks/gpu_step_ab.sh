@@ -9,7 +9,8 @@
 #   benchmarks/gpu_step_ab.sh build tests 2d [3d <checkpoint> <t>] [at <case> <checkpoint> <t>]
 #   e.g. 3d ch2_gpu_dem/results/h200_2026-12-20/die3d_20000_full/t0.1222.chk.gz 0.1222
 #     build  every tree (this one, "new", in build/gpu; each prepared one in gpu_baseline/<name>/build)
-#     tests  ctest -L gpu on every tree ($OUT/gputests.log for this one, gputests_<name>.log)
+#     tests  ctest -L gpu on every tree (log: $OUT/gputests.log for this one, runs/gpu-ab/gputests_<name>.log
+#            for the others: the GPU machine returns at most 8 files)
 #     2d     die2d_6000 from the committed CPU states at 0.0382, 0.0763, 0.130 s, 2 repetitions
 #     3d     die3d_20000 from <checkpoint> (.chk or .chk.gz) at its time <t>, 2 repetitions
 #     at     the same for any <case> (e.g. die2d_60000 from its packed state)
@@ -60,6 +61,7 @@ while [ $# -gt 0 ]; do
       rm -rf "$dir/docs"
       ;;
     build)  # the trees side by side, each with the machine's cores
+      mkdir -p runs/gpu-ab
       nvidia-smi --query-gpu=name,memory.total,driver_version,clocks.max.sm --format=csv
       pids=()
       for tree in new $(trees); do
@@ -67,17 +69,17 @@ while [ $# -gt 0 ]; do
         [ $tree = new ] || src=gpu_baseline/$tree/src dir=gpu_baseline/$tree/build
         { cmake -S $src -B $dir -G Ninja $options > /dev/null &&
             cmake --build $dir -j "$(nproc)" --target ch2_gpu_dem ch2_gpu_agreement_test; } \
-          > "$out/build_$tree.txt" 2>&1 &
+          > "runs/gpu-ab/build_$tree.txt" 2>&1 &
         pids+=($!)
       done
       failed=0
       for pid in "${pids[@]}"; do wait "$pid" || failed=1; done
-      [ $failed = 0 ] || { tail -20 "$out"/build_*.txt; exit 1; }
+      [ $failed = 0 ] || { tail -20 runs/gpu-ab/build_*.txt; exit 1; }
       ;;
     tests)
       for tree in new $(trees); do
         dir=build/gpu log=$out/gputests.log
-        [ $tree = new ] || dir=gpu_baseline/$tree/build log=$out/gputests_$tree.log
+        [ $tree = new ] || dir=gpu_baseline/$tree/build log=runs/gpu-ab/gputests_$tree.log
         (cd $dir && ctest -L gpu --output-on-failure -V) > "$log" 2>&1
         echo "== $tree"
         grep -E "Test +#|tests passed|difference|drift" "$log"
