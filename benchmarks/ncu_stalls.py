@@ -9,14 +9,8 @@ with the most stall samples (the instruction that waits, not the one it waits fo
 share of all samples and how often they ran. Standard library only; .gz files are read too.
 """
 import argparse
-import csv
-import gzip
 
-
-def rows(path):
-    opener = gzip.open if path.endswith('.gz') else open
-    with opener(path, 'rt', newline='') as f:
-        return list(csv.reader(f))
+from ncu_summary import read_rows as rows
 
 
 def number(text):

@@ -33,11 +33,16 @@ KNOWN = re.compile(r'(contact_forces|gather_and_integrate|check_state|fill_neigh
                    r'diagnostics|sum_partials|Device\w+Kernel|gather)')
 
 
-def launches(path):
-    """{(launch id, kernel name, grid blocks): {metric: value}} in launch order."""
+def read_rows(path):
+    """The rows of an ncu CSV, plain or .gz (also used by ncu_stalls.py)."""
     opener = gzip.open if path.endswith('.gz') else open
     with opener(path, 'rt', newline='') as f:
-        rows = list(csv.reader(f))
+        return list(csv.reader(f))
+
+
+def launches(path):
+    """{(launch id, kernel name, grid blocks): {metric: value}} in launch order."""
+    rows = read_rows(path)
     header = next(i for i, r in enumerate(rows) if r and r[0] == 'ID')
     names = rows[header]
     out = collections.OrderedDict()

@@ -438,7 +438,7 @@ __global__ void __launch_bounds__(kBlock) contact_forces(const DeviceView<Dim>* 
           V.pair_material[uint32_t(V.material[s]) * V.materials + uint32_t(V.material[o])];
       ContactHistory<Dim> h = V.history[e];
       // What only a touching pair needs is loaded before the touch test too: most listed pairs
-      // of a packed bed touch.
+      // of a packed 2D bed touch, and in 3D nearly every warp holds one that does.
       issue_here(b1);
       issue_here(b2);
       issue_here(material);
