@@ -29,6 +29,10 @@
 //    steps alternate them). The kernels read their arrays and list lengths through a DeviceView
 //    kept in device memory, so the CUDA graphs (2^k steps each, captured once) stay valid
 //    across rebuilds.
+//  - What a step moves per contact is laid out for 128-bit loads and stores: histories padded to
+//    16-byte records (StoredHistory), 3D results as one 48-byte record (ResultSlots), and a
+//    history known to be the default (a listed pair that does not touch) is not loaded at all
+//    (pair_has_history). The packed die3d_20000 step: 15.9 → 14.2 µs on the H100.
 //  - The rebuild test needs the largest displacement; reading it back every step would stall.
 //    It is read back after each batch of steps, the batch length chosen so that no particle can
 //    move from the last measured displacement past TOL at twice the largest speed measured
@@ -66,7 +70,11 @@ using dem::WallGeometry;
 static_assert(sizeof(ContactHistory<2>) == 96 && sizeof(ContactHistory<3>) == 104,
               "ContactHistory layout differs between compilers");
 
-constexpr int kBlock = 128;          // threads per block (register-heavy contact kernel)
+constexpr int kBlock = 128;          // threads per block (contact_forces: 32 was no faster)
+// gather_and_integrate: one warp per block. Its 20000 threads in 3D are 157 blocks of 128 for 132
+// SMs, so 25 SMs ran two blocks and the rest one; as 625 single-warp blocks the SMs hold 4 or 5
+// warps each (the packed die3d_20000 step 0.7 % faster on the H100, die2d_60000 2 %).
+constexpr int kGatherBlock = 32;
 constexpr int kMaxWallSlots = 8;     // wall candidates per particle (gap < 2 TOL), checked
 constexpr long long kMaxBatch = 256; // steps between two read-backs of the rebuild test
 constexpr int kMaxGraphLog = 8;      // graphs of 1, 2, 4, ..., 256 steps
@@ -130,6 +138,41 @@ struct alignas(16) PairItem {  // one 16-byte load
   uint32_t entry, owner, partner, mirror;
 };
 
+// A contact's history as the GPU stores it: padded to a multiple of 16 bytes and 16-byte
+// aligned (3D: 104 → 112 B), so that contact_forces loads and stores it in 128-bit words, 7
+// instead of 13 (2D: 6 instead of 12).
+template <int Dim>
+struct alignas(16) StoredHistory : ContactHistory<Dim> {
+  StoredHistory() = default;
+  PFDEM_HD StoredHistory(const ContactHistory<Dim>& h) : ContactHistory<Dim>(h) {}
+};
+static_assert(sizeof(StoredHistory<2>) == 96 && sizeof(StoredHistory<3>) == 112);
+
+// A contact's force on the particle of a list entry or wall slot, and its lever term.
+template <int Dim>
+struct alignas(16) EntryResult {
+  Vec<Dim> force;
+  Angular<Dim> arm;
+};
+static_assert(sizeof(EntryResult<3>) == 48);
+
+// Where contact_forces leaves each entry's (and wall slot's) result for gather_and_integrate.
+// 3D: one 48-byte record, 3 128-bit words instead of 6 64-bit ones in two arrays (the packed
+// die3d_20000 step 3.5 % faster on the H100). 2D: the force (16 B) and the lever (8 B) stay in
+// two arrays: a record would be padded from 24 to 32 B, and the packed die2d_60000 bed, which
+// moves far more bytes, was then 5 % slower (docs/benchmarks.md, 2026-12-22 session 19).
+template <int Dim>
+struct ResultSlots;
+template <>
+struct ResultSlots<3> {
+  EntryResult<3>* record = nullptr;
+};
+template <>
+struct ResultSlots<2> {
+  Vec<2>* force = nullptr;
+  double* arm = nullptr;
+};
+
 template <int Dim>
 struct DeviceView {
   uint32_t n = 0, materials = 0, walls = 0;
@@ -145,25 +188,26 @@ struct DeviceView {
   Vec<Dim>* reference = nullptr;
   uint32_t* start = nullptr;
   uint32_t* partner = nullptr;
-  ContactHistory<Dim>* history = nullptr;
+  StoredHistory<Dim>* history = nullptr;
   // Per list entry: the particle whose list it is, and the pair's force on that particle, its
   // lever term and whether it touches in this step (written at both entries by the thread of
   // the pair's lower id).
   uint32_t* owner = nullptr;
-  Vec<Dim>* pair_force = nullptr;
-  Angular<Dim>* pair_arm = nullptr;
+  ResultSlots<Dim> pair_result;
   uint8_t* touching = nullptr;
   // Per particle (n + 1, exclusive scan): where its owned pairs start in pair_item; the first
   // pair_start[s + 1] − pair_start[s] entries of its list are the pairs it owns.
   uint32_t* pair_start = nullptr;
   PairItem* pair_item = nullptr;   // [owned_pairs]: each pair once, at its lower id
+  // [owned_pairs]: 0 when the pair's stored history is the default one, which contact_forces
+  // then does not load (in a packed 3D die 4 in 5 listed pairs do not touch).
+  uint8_t* pair_has_history = nullptr;
   uint32_t* wall_entry = nullptr;  // [listed_walls]: s × kMaxWallSlots + slot, occupied slots
   // Per wall slot [n × kMaxWallSlots], −1: empty; its history, and in each step the wall's force
   // on the particle, its lever term and whether it touches.
   int32_t* wall_slot = nullptr;
-  ContactHistory<Dim>* wall_history = nullptr;
-  Vec<Dim>* wall_force = nullptr;
-  Angular<Dim>* wall_arm = nullptr;
+  StoredHistory<Dim>* wall_history = nullptr;
+  ResultSlots<Dim> wall_result;
   uint8_t* wall_touching = nullptr;
   uint32_t* contacts = nullptr;  // per particle: pair contacts it is first in | wall contacts << 16
   const PairMaterial* pair_material = nullptr;
@@ -180,6 +224,65 @@ struct DeviceView {
   uint32_t* cell_end = nullptr;
   Monitor* monitor = nullptr;
 };
+
+// A 16-byte aligned record (StoredHistory, EntryResult) in 128-bit loads and stores: the
+// compiler copies such structs member by member, in 64-bit words.
+template <class T>
+__device__ inline T load_words(const T* at) {
+  static_assert(alignof(T) >= 16 && sizeof(T) % 16 == 0);
+  double2 word[sizeof(T) / 16];
+  const double2* from = reinterpret_cast<const double2*>(at);
+#pragma unroll
+  for (size_t k = 0; k < sizeof(T) / 16; ++k) word[k] = from[k];
+  T value;
+  memcpy(&value, word, sizeof value);
+  return value;
+}
+template <class T>
+__device__ inline void store_words(T* at, const T& value) {
+  static_assert(alignof(T) >= 16 && sizeof(T) % 16 == 0);
+  double2 word[sizeof(T) / 16];
+  memcpy(word, &value, sizeof value);
+  double2* to = reinterpret_cast<double2*>(at);
+#pragma unroll
+  for (size_t k = 0; k < sizeof(T) / 16; ++k) to[k] = word[k];
+}
+__device__ inline void store_result(const ResultSlots<3>& at, size_t k, const EntryResult<3>& r) {
+  store_words(at.record + k, r);
+}
+__device__ inline void store_result(const ResultSlots<2>& at, size_t k, const EntryResult<2>& r) {
+  at.force[k] = r.force;
+  at.arm[k] = r.arm;
+}
+__device__ inline EntryResult<3> load_result(const ResultSlots<3>& at, size_t k) {
+  return load_words(at.record + k);
+}
+__device__ inline EntryResult<2> load_result(const ResultSlots<2>& at, size_t k) {
+  return {at.force[k], at.arm[k]};
+}
+
+// Whether h is ContactHistory{} to the bit (member by member: the 2D struct has padding).
+template <int Dim>
+__device__ inline bool is_default_history(const ContactHistory<Dim>& h) {
+  const ContactHistory<Dim> d{};
+  auto same = [](double a, double b) { return __double_as_longlong(a) == __double_as_longlong(b); };
+  bool all = h.branch == d.branch && same(h.reversal_force, d.reversal_force) &&
+             same(h.rereversal_force, d.rereversal_force) && same(h.axis_sign, d.axis_sign) &&
+             same(h.normal_force_prev, d.normal_force_prev) && same(h.max_overlap, d.max_overlap) &&
+             same(h.max_normal_force, d.max_normal_force);
+  for (int k = 0; k < Dim; ++k)
+    all = all && same(h.tangential_force[k], d.tangential_force[k]) && same(h.axis[k], d.axis[k]);
+  return all;
+}
+
+template <int Dim>
+__device__ inline ContactHistory<Dim> load_history(const StoredHistory<Dim>* at) {
+  return load_words(at);
+}
+template <int Dim>
+__device__ inline void store_history(StoredHistory<Dim>* at, const ContactHistory<Dim>& h) {
+  store_words(at, StoredHistory<Dim>(h));
+}
 
 // Order of a particle's list (the summation order of DemSystem): partners q > p ascending, then
 // q < p ascending.
@@ -287,7 +390,7 @@ __global__ void cell_ranges(const uint32_t* key, uint32_t* cell_start, uint32_t*
 template <int Dim>
 __global__ void count_neighbours(const DeviceView<Dim>* view, int c, uint32_t* count,
                                  uint32_t* owned_count, uint32_t* wall_count,
-                                 const int32_t* old_slots, const ContactHistory<Dim>* old_histories) {
+                                 const int32_t* old_slots, const StoredHistory<Dim>* old_histories) {
   const DeviceView<Dim>& V = *view;
   const uint32_t s = blockIdx.x * blockDim.x + threadIdx.x;
   if (s >= V.n) return;
@@ -301,9 +404,9 @@ __global__ void count_neighbours(const DeviceView<Dim>* view, int c, uint32_t* c
   owned_count[s] = owned;
 
   int32_t* slot = V.wall_slot + size_t(s) * kMaxWallSlots;
-  ContactHistory<Dim>* history = V.wall_history + size_t(s) * kMaxWallSlots;
+  StoredHistory<Dim>* history = V.wall_history + size_t(s) * kMaxWallSlots;
   const int32_t* old_slot = old_slots + size_t(s) * kMaxWallSlots;
-  const ContactHistory<Dim>* old_history = old_histories + size_t(s) * kMaxWallSlots;
+  const StoredHistory<Dim>* old_history = old_histories + size_t(s) * kMaxWallSlots;
   const double t = V.time[c];
   int used = 0, read = 0;  // old and new slots both ascending in wall index
   for (uint32_t w = 0; w < V.walls; ++w) {
@@ -317,7 +420,7 @@ __global__ void count_neighbours(const DeviceView<Dim>* view, int c, uint32_t* c
     }
     while (read < kMaxWallSlots && old_slot[read] >= 0 && uint32_t(old_slot[read]) < w) ++read;
     const bool kept = read < kMaxWallSlots && old_slot[read] == int32_t(w);
-    history[used] = kept ? old_history[read] : ContactHistory<Dim>{};
+    history[used] = kept ? old_history[read] : StoredHistory<Dim>{};
     slot[used++] = int32_t(w);
   }
   for (int j = used; j < kMaxWallSlots; ++j) slot[j] = -1;
@@ -331,7 +434,7 @@ __global__ void count_neighbours(const DeviceView<Dim>* view, int c, uint32_t* c
 template <int Dim>
 __global__ void fill_neighbours(const DeviceView<Dim>* view, int c, const uint32_t* old_position,
                                 const uint32_t* old_start, const uint32_t* old_partner,
-                                const uint32_t* old_id, const ContactHistory<Dim>* old_history,
+                                const uint32_t* old_id, const StoredHistory<Dim>* old_history,
                                 const uint32_t* wall_start) {
   const DeviceView<Dim>& V = *view;
   const uint32_t s = blockIdx.x * blockDim.x + threadIdx.x;
@@ -356,7 +459,7 @@ __global__ void fill_neighbours(const DeviceView<Dim>* view, int c, const uint32
     const uint32_t key = list_key(p, V.id[V.partner[e]], V.n);
     while (a < a_end && list_key(p, old_id[old_partner[a]], V.n) < key) ++a;
     const bool kept = a < a_end && list_key(p, old_id[old_partner[a]], V.n) == key;
-    V.history[e] = kept ? old_history[a] : ContactHistory<Dim>{};
+    V.history[e] = kept ? old_history[a] : StoredHistory<Dim>{};
   }
   const uint32_t slots = wall_start[s], used = wall_start[s + 1] - slots;
   for (uint32_t j = 0; j < used; ++j) V.wall_entry[slots + j] = s * kMaxWallSlots + j;
@@ -380,7 +483,10 @@ __global__ void pair_items(const DeviceView<Dim>* view, uint32_t entries) {
     m = e;
   }
   const uint32_t rank = e - V.start[s], first = V.pair_start[s];
-  if (rank < V.pair_start[s + 1] - first) V.pair_item[first + rank] = PairItem{e, s, o, m};
+  if (rank < V.pair_start[s + 1] - first) {
+    V.pair_item[first + rank] = PairItem{e, s, o, m};
+    V.pair_has_history[first + rank] = !is_default_history<Dim>(V.history[e]);
+  }
 }
 
 template <int Dim>
@@ -436,24 +542,29 @@ __global__ void __launch_bounds__(kBlock) contact_forces(const DeviceView<Dim>* 
       const dem::BodyState<Dim> b2{V.x[c][o], V.v[c][o], V.w[c][o], ro, V.mass[o]};
       const PairMaterial material =
           V.pair_material[uint32_t(V.material[s]) * V.materials + uint32_t(V.material[o])];
-      ContactHistory<Dim> h = V.history[e];
+      // A default history is known without loading it (a predicated load, no extra latency; 4
+      // in 5 listed pairs of the packed die3d_20000 have none: its step −4.8 %, die2d_60000's −4.6 %).
+      const bool loaded = V.pair_has_history[i];
+      ContactHistory<Dim> h = loaded ? load_history(V.history + e) : ContactHistory<Dim>{};
       // What only a touching pair needs is loaded before the touch test too: most listed pairs
       // of a packed 2D bed touch, and in 3D nearly every warp holds one that does.
       issue_here(b1);
       issue_here(b2);
       issue_here(material);
+      issue_here(h);
       const bool had_history = h.active();
       const bool touch = dem::particle_contact(law, material, b1, b2, V.integrator.dt, h, r);
-      if (touch || had_history) V.history[e] = h;  // otherwise unchanged
+      if (touch || had_history) store_history(V.history + e, h);  // otherwise unchanged
+      // Stored now: the law's history (touch), the default (a separation), or as before.
+      const bool has_history = touch || (loaded && !had_history);
+      if (has_history != loaded) V.pair_has_history[i] = has_history;
       // Stored at both entries of the pair, the partner's with the force negated (exact), so
       // that each particle's gather reads its own list contiguously, with no mirror lookup.
       V.touching[e] = touch;
       V.touching[m] = touch;
       if (touch) {
-        V.pair_force[e] = r.force_on_1;
-        V.pair_force[m] = -r.force_on_1;
-        V.pair_arm[e] = r.arm;
-        V.pair_arm[m] = r.arm;
+        store_result(V.pair_result, e, EntryResult<Dim>{r.force_on_1, r.arm});
+        store_result(V.pair_result, m, EntryResult<Dim>{-r.force_on_1, r.arm});
         worst = fmax(worst, r.overlap / fmin(rs, ro));
       }
     } else {
@@ -464,15 +575,14 @@ __global__ void __launch_bounds__(kBlock) contact_forces(const DeviceView<Dim>* 
       const dem::BodyState<Dim> self{V.x[c][s], V.v[c][s], V.w[c][s], rs, V.mass[s]};
       const PairMaterial material =
           V.pair_material[uint32_t(V.material[s]) * V.materials + uint32_t(wall.material)];
-      ContactHistory<Dim> h = V.wall_history[k];
+      ContactHistory<Dim> h = load_history(V.wall_history + k);
       const bool had_history = h.active();
       const bool touch =
           dem::wall_contact(law, material, wall, V.time[c], self, V.integrator.dt, h, r);
-      if (touch || had_history) V.wall_history[k] = h;
+      if (touch || had_history) store_history(V.wall_history + k, h);
       V.wall_touching[k] = touch;
       if (touch) {
-        V.wall_force[k] = r.force_on_1;
-        V.wall_arm[k] = r.arm;
+        store_result(V.wall_result, k, EntryResult<Dim>{r.force_on_1, r.arm});
         worst = fmax(worst, r.overlap / rs);
       }
     }
@@ -490,7 +600,7 @@ __global__ void __launch_bounds__(kBlock) contact_forces(const DeviceView<Dim>* 
 // (an untouched entry's stale force is loaded and not used), so they are in flight together:
 // a thread per particle waits for a few loads, not for a chain of them per entry.
 template <int Dim>
-__global__ void __launch_bounds__(kBlock) gather_and_integrate(const DeviceView<Dim>* __restrict__ view,
+__global__ void __launch_bounds__(kGatherBlock) gather_and_integrate(const DeviceView<Dim>* __restrict__ view,
                                                                int c) {
   const DeviceView<Dim>& V = *view;
   const uint32_t s = blockIdx.x * blockDim.x + threadIdx.x;
@@ -516,8 +626,9 @@ __global__ void __launch_bounds__(kBlock) gather_and_integrate(const DeviceView<
     for (int j = 0; j < kMaxWallSlots; ++j) {
       const size_t k = size_t(s) * kMaxWallSlots + j;
       if (!((wall_flags >> (8 * j)) & 0xffu)) continue;
-      fw += V.wall_force[k];
-      tw += rs * V.wall_arm[k];
+      const EntryResult<Dim> result = load_result(V.wall_result, k);
+      fw += result.force;
+      tw += rs * result.arm;
       ++wall_contacts;
     }
   }
@@ -534,20 +645,18 @@ __global__ void __launch_bounds__(kBlock) gather_and_integrate(const DeviceView<
   constexpr uint32_t kBatch = Dim == 3 ? 8 : 4;
   for (uint32_t e0 = begin; e0 < end; e0 += kBatch) {
     bool touch[kBatch];
-    Vec<Dim> force[kBatch];
-    Angular<Dim> lever[kBatch];
+    EntryResult<Dim> result[kBatch];
 #pragma unroll
     for (uint32_t b = 0; b < kBatch; ++b) {
       const uint32_t e = min(e0 + b, end - 1);
       touch[b] = e0 + b < end && V.touching[e];
-      force[b] = V.pair_force[e];
-      lever[b] = V.pair_arm[e];
+      result[b] = load_result(V.pair_result, e);
     }
 #pragma unroll
     for (uint32_t b = 0; b < kBatch; ++b) {
       if (!touch[b]) continue;
-      f += force[b];
-      arm += lever[b];
+      f += result[b].force;
+      arm += result[b].arm;
       pair_contacts += e0 + b < owned_end;
     }
   }
@@ -673,7 +782,7 @@ __global__ void __launch_bounds__(kBlock) sum_partials(const Sums* partial, uint
   if (threadIdx.x == 0) *total = all;
 }
 
-uint32_t blocks(uint32_t n) { return (n + kBlock - 1) / kBlock; }
+uint32_t blocks(uint32_t n, int block = kBlock) { return (n + block - 1) / block; }
 
 }  // namespace
 
@@ -720,14 +829,36 @@ struct GpuDem<Dim>::Impl {
   Buffer<double> radius, mass, inertia, scratch_double;
   Buffer<int32_t> material, scratch_int, wall_slot, scratch_slot;
   Buffer<uint32_t> start, partner, start_prev, partner_prev, count, contacts;
-  Buffer<ContactHistory<Dim>> history, history_prev, wall_history, scratch_wall_history;
+  Buffer<StoredHistory<Dim>> history, history_prev, wall_history, scratch_wall_history;
   Buffer<uint32_t> owner;
-  Buffer<VecD> pair_force, wall_force;
-  Buffer<AngD> pair_arm, wall_arm;
+  // The storage behind ResultSlots: the record in 3D, force and lever arrays in 2D.
+  struct ResultBuffers {
+    Buffer<EntryResult<3>> record;
+    Buffer<VecD> force;
+    Buffer<AngD> arm;
+    void reserve(size_t count) {
+      if constexpr (Dim == 3) {
+        record.reserve(count);
+      } else {
+        force.reserve(count);
+        arm.reserve(count);
+      }
+    }
+    ResultSlots<Dim> slots() {
+      if constexpr (Dim == 3) {
+        return {record.get()};
+      } else {
+        return {force.get(), arm.get()};
+      }
+    }
+    size_t bytes() const { return record.bytes() + force.bytes() + arm.bytes(); }
+  };
+  ResultBuffers pair_result, wall_result;
   Buffer<uint8_t> touching, wall_touching;
   // The work lists of contact_forces and the counts and scans that place them.
   Buffer<uint32_t> owned_count, pair_start, wall_count, wall_start, wall_entry;
   Buffer<PairItem> pair_item;
+  Buffer<uint8_t> pair_has_history;
   Buffer<PairMaterial> pair_material;
   Buffer<WallGeometry<Dim>> wall;
   Buffer<double> time_buffer;
@@ -802,8 +933,7 @@ struct GpuDem<Dim>::Impl {
     wall_start.reserve(n + 1);
     const size_t slots = size_t(n) * kMaxWallSlots;
     wall_entry.reserve(slots);
-    wall_force.reserve(slots);
-    wall_arm.reserve(slots);
+    wall_result.reserve(slots);
     wall_touching.reserve(slots);
     position_prev.reserve(n);
     keys.reserve(n);
@@ -848,7 +978,7 @@ struct GpuDem<Dim>::Impl {
         full[L.partner[k]].push_back({i, L.history[k]});
       }
     std::vector<uint32_t> starts(n + 1, 0), partners;
-    std::vector<ContactHistory<Dim>> histories;
+    std::vector<StoredHistory<Dim>> histories;
     for (uint32_t i = 0; i < n; ++i) {
       std::sort(full[i].begin(), full[i].end(), [&](const auto& a, const auto& b) {
         return list_key(i, a.first, n) < list_key(i, b.first, n);
@@ -866,7 +996,7 @@ struct GpuDem<Dim>::Impl {
 
     const auto& W = s.wall_contacts();
     std::vector<int32_t> slots(size_t(n) * kMaxWallSlots, -1);
-    std::vector<ContactHistory<Dim>> wall_h(size_t(n) * kMaxWallSlots);
+    std::vector<StoredHistory<Dim>> wall_h(size_t(n) * kMaxWallSlots);
     for (uint32_t i = 0; i < n && W.start.size() == n + 1; ++i) {
       if (W.start[i + 1] - W.start[i] > uint32_t(kMaxWallSlots))
         throw RuntimeFailure(format("particle {} has more than {} wall candidates", i, kMaxWallSlots));
@@ -923,16 +1053,15 @@ struct GpuDem<Dim>::Impl {
     view.partner = partner.get();
     view.history = history.get();
     view.owner = owner.get();
-    view.pair_force = pair_force.get();
-    view.pair_arm = pair_arm.get();
+    view.pair_result = pair_result.slots();
     view.touching = touching.get();
     view.pair_start = pair_start.get();
     view.pair_item = pair_item.get();
+    view.pair_has_history = pair_has_history.get();
     view.wall_entry = wall_entry.get();
     view.wall_slot = wall_slot.get();
     view.wall_history = wall_history.get();
-    view.wall_force = wall_force.get();
-    view.wall_arm = wall_arm.get();
+    view.wall_result = wall_result.slots();
     view.wall_touching = wall_touching.get();
     view.contacts = contacts.get();
     view.pair_material = pair_material.get();
@@ -1032,10 +1161,10 @@ struct GpuDem<Dim>::Impl {
     partner.reserve(entries);
     history.reserve(entries);
     owner.reserve(entries);
-    pair_force.reserve(entries);
-    pair_arm.reserve(entries);
+    pair_result.reserve(entries);
     touching.reserve(entries);
     pair_item.reserve(totals.owned_pairs);
+    pair_has_history.reserve(totals.owned_pairs);
     refresh_view();
     fill_neighbours<Dim><<<blocks(n), kBlock, 0, stream>>>(
         d_view.get(), cur, position_prev.get(), start_prev.get(), partner_prev.get(), id_prev.get(),
@@ -1089,7 +1218,7 @@ struct GpuDem<Dim>::Impl {
           int c = parity;
           for (long long k = 0; k < (1ll << log_steps); ++k, c = 1 - c) {
             contact_forces<Dim><<<contact_grid, kBlock, 0, stream>>>(d_view.get(), law, c);
-            gather_and_integrate<Dim><<<blocks(n), kBlock, 0, stream>>>(d_view.get(), c);
+            gather_and_integrate<Dim><<<blocks(n, kGatherBlock), kGatherBlock, 0, stream>>>(d_view.get(), c);
           }
         },
         model);
@@ -1213,7 +1342,7 @@ void GpuDem<Dim>::download_contacts(dem::DemSystem<Dim>& into) const {
   const std::vector<uint32_t> ids = I.id.download(n);
   const std::vector<uint32_t> start = I.start.download(n + 1);
   const std::vector<uint32_t> partner = I.partner.download(start[n]);
-  const std::vector<ContactHistory<Dim>> history = I.history.download(start[n]);
+  const std::vector<StoredHistory<Dim>> history = I.history.download(start[n]);
   // DemSystem's half list: partners j > i ascending, which is the head of each GPU list.
   std::vector<uint32_t> sorted_of_id(n);
   for (uint32_t s = 0; s < n; ++s) sorted_of_id[ids[s]] = s;
@@ -1229,7 +1358,7 @@ void GpuDem<Dim>::download_contacts(dem::DemSystem<Dim>& into) const {
   }
 
   const std::vector<int32_t> slots = I.wall_slot.download(size_t(n) * kMaxWallSlots);
-  const std::vector<ContactHistory<Dim>> wall_h = I.wall_history.download(size_t(n) * kMaxWallSlots);
+  const std::vector<StoredHistory<Dim>> wall_h = I.wall_history.download(size_t(n) * kMaxWallSlots);
   typename dem::DemSystem<Dim>::WallList walls;
   walls.start.assign(n + 1, 0);
   for (uint32_t i = 0; i < n; ++i) {
@@ -1337,10 +1466,10 @@ size_t GpuDem<Dim>::device_bytes() const {
                    I.material.bytes(), I.scratch_int.bytes(), I.wall_slot.bytes(), I.scratch_slot.bytes(),
                    I.start.bytes(), I.partner.bytes(), I.start_prev.bytes(), I.partner_prev.bytes(),
                    I.count.bytes(), I.contacts.bytes(), I.history.bytes(), I.history_prev.bytes(),
-                   I.owner.bytes(), I.pair_force.bytes(), I.pair_arm.bytes(),
-                   I.touching.bytes(), I.owned_count.bytes(), I.pair_start.bytes(), I.pair_item.bytes(),
-                   I.wall_count.bytes(), I.wall_start.bytes(), I.wall_entry.bytes(), I.wall_force.bytes(),
-                   I.wall_arm.bytes(), I.wall_touching.bytes(), I.wall_history.bytes(),
+                   I.owner.bytes(), I.pair_result.bytes(), I.touching.bytes(), I.owned_count.bytes(),
+                   I.pair_start.bytes(), I.pair_item.bytes(), I.pair_has_history.bytes(),
+                   I.wall_count.bytes(), I.wall_start.bytes(), I.wall_entry.bytes(), I.wall_result.bytes(),
+                   I.wall_touching.bytes(), I.wall_history.bytes(),
                    I.scratch_wall_history.bytes(), I.keys.bytes(),
                    I.keys_sorted.bytes(), I.order_in.bytes(), I.order.bytes(), I.cell_start.bytes(),
                    I.cell_end.bytes(), I.cub_temp.bytes(), I.partial.bytes()})
