@@ -16,6 +16,7 @@
 # instruction: benchmarks/ncu_stalls.py <tree>_source.csv <tree>_raw.csv
 set -uo pipefail
 cd "$(dirname "$0")/.."
+source benchmarks/gpu_trees.sh
 out=${OUT:-$PWD/runs/gpu-stalls}
 mkdir -p "$out" runs/gpu-stalls
 kernel=${1:?<kernel> <case> <checkpoint> <t> [<tree>...]}
@@ -26,14 +27,11 @@ shift 4
 [ $# -gt 0 ] || set -- new
 files=runs/gpu-stalls/$kernel
 rm -rf "$files" && mkdir -p "$files"
-case "$state" in
-  *.gz) gunzip -c "$state" > runs/gpu-stalls/state.chk; state=runs/gpu-stalls/state.chk ;;
-esac
-moment=$(awk -v t="$moment_at" 'BEGIN { printf "%.9g", t + 1e-6 }')
-end=$(awk -v t="$moment_at" 'BEGIN { printf "%.9g", t + 2e-6 }')
+state=$(plain_state "$state" runs/gpu-stalls) || exit 2
+moment=$(time_after "$moment_at" 1e-6)
+end=$(time_after "$moment_at" 2e-6)
 for tree in "$@"; do
-  bin=build/gpu/bin/ch2_gpu_dem
-  [ "$tree" = new ] || bin=gpu_baseline/$tree/build/bin/ch2_gpu_dem
+  bin=$(tree_binary "$tree")
   [ -x "$bin" ] || { echo "$tree: no $bin (run gpu_step_ab.sh build first)"; continue; }
   report=runs/gpu-stalls/${kernel}_$tree
   timeout -s INT 150 \

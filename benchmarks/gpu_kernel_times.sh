@@ -7,6 +7,7 @@
 # Prints "<tree> <kernel> <launches> <mean µs>" rows, also to $OUT/kernel_times_<case>.txt.
 set -uo pipefail
 cd "$(dirname "$0")/.."
+source benchmarks/gpu_trees.sh
 out=${OUT:-$PWD/runs/gpu-kernel-times}
 mkdir -p "$out" runs/gpu-kernel-times
 case_name=${1:?<case> <checkpoint> <t> [<tree>...]}
@@ -14,14 +15,11 @@ state=${2:?checkpoint}
 moment_at=${3:?t}
 shift 3
 [ $# -gt 0 ] || set -- new
-case "$state" in
-  *.gz) gunzip -c "$state" > runs/gpu-kernel-times/state.chk; state=runs/gpu-kernel-times/state.chk ;;
-esac
-moment=$(awk -v t="$moment_at" 'BEGIN { printf "%.9g", t + 1e-6 }')
-end=$(awk -v t="$moment_at" 'BEGIN { printf "%.9g", t + 2e-6 }')
+state=$(plain_state "$state" runs/gpu-kernel-times) || exit 2
+moment=$(time_after "$moment_at" 1e-6)
+end=$(time_after "$moment_at" 2e-6)
 for tree in "$@"; do
-  bin=build/gpu/bin/ch2_gpu_dem
-  [ "$tree" = new ] || bin=gpu_baseline/$tree/build/bin/ch2_gpu_dem
+  bin=$(tree_binary "$tree")
   [ -x "$bin" ] || { echo "$tree: no $bin (run gpu_step_ab.sh build first)"; continue; }
   csv=runs/gpu-kernel-times/${case_name}_$tree.csv
   timeout -s INT 120 \
