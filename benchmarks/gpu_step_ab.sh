@@ -21,6 +21,7 @@
 # state); the 2D CPU states work with any revision.
 set -uo pipefail
 cd "$(dirname "$0")/.."
+source benchmarks/gpu_trees.sh
 out=${OUT:-$PWD/runs/gpu-ab}
 mkdir -p "$out"
 options="-DCMAKE_BUILD_TYPE=Release -DPFDEM_THIRD_PARTY_DIR=$PWD/third_party/include -DPFDEM_BUILD_BENCHMARKS=OFF"
@@ -28,12 +29,12 @@ trees() { for d in gpu_baseline/*/src; do [ -d "$d" ] && basename "$(dirname "$d
 
 bench() {  # bench <case> <state file> <t> <result file>
   local end moment
-  moment=$(awk -v t="$3" 'BEGIN { printf "%.9g", t + 1e-6 }')
-  end=$(awk -v t="$3" 'BEGIN { printf "%.9g", t + 1e-5 }')
+  moment=$(time_after "$3" 1e-6)
+  end=$(time_after "$3" 1e-5)
   for rep in 1 2; do
     for tree in new $(trees); do
-      local bin=build/gpu/bin/ch2_gpu_dem folder=runs/gpu-ab/$1_$3_${tree}_$rep
-      [ $tree = new ] || bin=gpu_baseline/$tree/build/bin/ch2_gpu_dem
+      local bin folder=runs/gpu-ab/$1_$3_${tree}_$rep
+      bin=$(tree_binary "$tree")
       $bin --case "$1" --sim gpu --threads "$(nproc)" --restart "$2" --bench 200000 \
            --bench-cpu-steps "${CPU_STEPS:-300}" --set "speedup.moments=[$moment]" \
            --set run.end_time="$end" --set "run.snapshots=[]" --out "$folder" --overwrite \

@@ -1,5 +1,5 @@
-# Sourced by gpu_kernel_stalls.sh and gpu_kernel_times.sh: the trees gpu_step_ab.sh built and the
-# stored states they run from.
+# Sourced by gpu_step_ab.sh, gpu_kernel_stalls.sh and gpu_kernel_times.sh: the trees that
+# gpu_step_ab.sh builds and the stored states they run from.
 tree_binary() {  # tree_binary <tree>: "new" is this tree, the others gpu_step_ab.sh's prepared ones
   if [ "$1" = new ]; then echo build/gpu/bin/ch2_gpu_dem; else echo "gpu_baseline/$1/build/bin/ch2_gpu_dem"; fi
 }

@@ -261,18 +261,24 @@ __device__ inline EntryResult<2> load_result(const ResultSlots<2>& at, size_t k)
   return {at.force[k], at.arm[k]};
 }
 
-// Whether h is ContactHistory{} to the bit (member by member: the 2D struct has padding).
+// Whether h is ContactHistory{} to the bit, member by member (the 2D struct has padding).
+struct BitsDiffer {
+  bool* differ;
+  template <class T>
+  PFDEM_HD void operator()(const T& a, const T& b) const {
+    static_assert(sizeof(T) == sizeof(uint64_t));
+    uint64_t x, y;
+    memcpy(&x, &a, sizeof x);
+    memcpy(&y, &b, sizeof y);
+    *differ = *differ || x != y;
+  }
+};
 template <int Dim>
 __device__ inline bool is_default_history(const ContactHistory<Dim>& h) {
   const ContactHistory<Dim> d{};
-  auto same = [](double a, double b) { return __double_as_longlong(a) == __double_as_longlong(b); };
-  bool all = h.branch == d.branch && same(h.reversal_force, d.reversal_force) &&
-             same(h.rereversal_force, d.rereversal_force) && same(h.axis_sign, d.axis_sign) &&
-             same(h.normal_force_prev, d.normal_force_prev) && same(h.max_overlap, d.max_overlap) &&
-             same(h.max_normal_force, d.max_normal_force);
-  for (int k = 0; k < Dim; ++k)
-    all = all && same(h.tangential_force[k], d.tangential_force[k]) && same(h.axis[k], d.axis[k]);
-  return all;
+  bool differ = false;
+  dem::for_each_member(BitsDiffer{&differ}, h, d);
+  return !differ;
 }
 
 template <int Dim>

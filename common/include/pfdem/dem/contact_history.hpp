@@ -42,9 +42,9 @@ struct ContactHistory {
 };
 
 // Calls f(h.member...) for every stored number of the histories h..., vector components one
-// by one: how the CPU moves contacts into and out of SIMD lanes.
+// by one: how the CPU moves contacts into and out of SIMD lanes, and the GPU compares them.
 template <class F, class... H>
-void for_each_member(const F& f, H&... h) {
+PFDEM_HD void for_each_member(const F& f, H&... h) {
   constexpr int dim = int(std::tuple_element_t<0, std::tuple<H...>>::Dimension);
   for (int d = 0; d < dim; ++d) {
     f(h.tangential_force[d]...);
