@@ -33,6 +33,8 @@
 //    16-byte records (StoredHistory), 3D results as one 48-byte record (ResultSlots), and a
 //    history known to be the default (a listed pair that does not touch) is not loaded at all
 //    (pair_has_history). The packed die3d_20000 step: 15.9 → 14.2 µs on the H100.
+//  - gather_and_integrate reads a list's touching flags as 64-bit words first, and then loads
+//    the results of the touching entries only (flag_bits.hpp).
 //  - The rebuild test needs the largest displacement; reading it back every step would stall.
 //    It is read back after each batch of steps, the batch length chosen so that no particle can
 //    move from the last measured displacement past TOL at twice the largest speed measured
@@ -56,6 +58,7 @@
 #include "pfdem/dem/contact_kinematics.hpp"
 #include "pfdem/dem/energy.hpp"
 #include "pfdem/dem/integrator.hpp"
+#include "src/gpu/flag_bits.hpp"
 #include "src/gpu/gpu_dem.hpp"
 
 namespace pfdem::ch2 {
@@ -599,12 +602,26 @@ __global__ void __launch_bounds__(kBlock) contact_forces(const DeviceView<Dim>* 
   if ((threadIdx.x & 31) == 0 && worst > 0) atomic_max_bits(&V.monitor->max_overlap_ratio, worst);
 }
 
+// Entries of a list whose touching flags gather_and_integrate reads at once: their bytes lie in
+// at most 8 aligned 64-bit words.
+constexpr uint32_t kChunk = 56;
+
+// Bit i: whether entry first + i touches (i < count ≤ kChunk), from the words that hold the
+// flags (flag_bits.hpp). The buffer is padded so that the last word lies inside it.
+__device__ inline uint64_t touching_bits(const uint8_t* touching, uint32_t first, uint32_t count) {
+  const uint64_t* word = reinterpret_cast<const uint64_t*>(touching) + first / 8;
+  const uint32_t words = (first % 8 + count + 7) / 8;
+  uint64_t flags[8];
+#pragma unroll
+  for (uint32_t k = 0; k < 8; ++k) flags[k] = k < words ? word[k] : 0;
+  return list_bits(flags, first, count);
+}
+
 // Sums only: the same expressions in the same order as DemSystem (walls in slot order into
 // fw, tw; then external force and gravity; then the pairs in list order: f += F for the pairs it
 // owns, f += (−F) — which is f −= F to the bit — for the others), so the floating-point results
-// are the CPU's. The loads of a batch of entries do not depend on each other or on the flags
-// (an untouched entry's stale force is loaded and not used), so they are in flight together:
-// a thread per particle waits for a few loads, not for a chain of them per entry.
+// are the CPU's. A thread waits for two rounds of loads per list, not for a chain per entry:
+// the flags of the whole list, then the results of its touching entries together.
 template <int Dim>
 __global__ void __launch_bounds__(kGatherBlock) gather_and_integrate(const DeviceView<Dim>* __restrict__ view,
                                                                int c) {
@@ -644,26 +661,34 @@ __global__ void __launch_bounds__(kGatherBlock) gather_and_integrate(const Devic
   uint32_t pair_contacts = 0;
   const uint32_t begin = V.start[s], end = V.start[s + 1];
   const uint32_t owned_end = begin + (V.pair_start[s + 1] - V.pair_start[s]);
-  // Entries loaded per batch. 3D lists are long (a large sphere has 13 entries on average, the
-  // longest list of a warp 17): 8 at a time made the packed die3d_20000 step 2.8 % faster on
-  // the H100 (16.68 -> 16.21 us), while the packed 2D die2d_60000 bed (5.2 entries per disc) was
-  // 0.5 % slower with 8 than with 4 (docs/benchmarks.md, 2026-12-22).
-  constexpr uint32_t kBatch = Dim == 3 ? 8 : 4;
-  for (uint32_t e0 = begin; e0 < end; e0 += kBatch) {
-    bool touch[kBatch];
-    EntryResult<Dim> result[kBatch];
+  // The list's touching flags first (8 entries per 64-bit load), then the results of the touching
+  // entries only, up to kBatch at once: two rounds of loads for a list of up to kChunk entries.
+  // Loading every entry's result took one round per 8 entries (3D lists reach 37), and in the
+  // packed 3D die 5 in 6 of those loads were of entries that do not touch: its step 14.05 →
+  // 13.05 µs on an H200 (docs/benchmarks.md, 2026-12-22 session 20).
+  constexpr uint32_t kBatch = 8;
+  for (uint32_t e0 = begin; e0 < end; e0 += kChunk) {
+    uint64_t bits = touching_bits(V.touching, e0, min(end - e0, kChunk));
+    while (bits != 0) {
+      uint32_t at[kBatch];
+      bool valid[kBatch];
 #pragma unroll
-    for (uint32_t b = 0; b < kBatch; ++b) {
-      const uint32_t e = min(e0 + b, end - 1);
-      touch[b] = e0 + b < end && V.touching[e];
-      result[b] = load_result(V.pair_result, e);
-    }
+      for (uint32_t b = 0; b < kBatch; ++b) {
+        valid[b] = bits != 0;
+        at[b] = e0 + (valid[b] ? uint32_t(__ffsll((long long)bits) - 1) : 0u);
+        bits &= bits - 1;
+      }
+      EntryResult<Dim> result[kBatch];
 #pragma unroll
-    for (uint32_t b = 0; b < kBatch; ++b) {
-      if (!touch[b]) continue;
-      f += result[b].force;
-      arm += result[b].arm;
-      pair_contacts += e0 + b < owned_end;
+      for (uint32_t b = 0; b < kBatch; ++b)
+        if (valid[b]) result[b] = load_result(V.pair_result, at[b]);
+#pragma unroll
+      for (uint32_t b = 0; b < kBatch; ++b) {
+        if (!valid[b]) continue;
+        f += result[b].force;
+        arm += result[b].arm;
+        pair_contacts += at[b] < owned_end;
+      }
     }
   }
   const Angular<Dim> torque = tw + rs * arm;
@@ -1168,7 +1193,7 @@ struct GpuDem<Dim>::Impl {
     history.reserve(entries);
     owner.reserve(entries);
     pair_result.reserve(entries);
-    touching.reserve(entries);
+    touching.reserve(entries + 8);  // touching_bits reads whole 64-bit words
     pair_item.reserve(totals.owned_pairs);
     pair_has_history.reserve(totals.owned_pairs);
     refresh_view();
