@@ -15,7 +15,8 @@ if(PFDEM_HAVE_CUDA)
   target_compile_options(pfdem_ch2 PRIVATE
     $<$<COMPILE_LANGUAGE:CUDA>:--expt-relaxed-constexpr -diag-suppress=20012 -lineinfo
     # No fused multiply-add contraction: the device then rounds every operation as the host
-    # does, and cpu and gpu runs agree bit for bit (tests/ch2_gpu_dem/gpu).
+    # does, and cpu and gpu runs agree bit for bit (tests/ch2_gpu_dem/gpu). With contraction the
+    # 3D step was 2 % faster, but positions were 1e-5 apart after 100 steps (session 20).
     --fmad=false>)
   target_compile_definitions(pfdem_ch2 PUBLIC PFDEM_HAVE_CUDA=1)
 else()

@@ -664,8 +664,8 @@ __global__ void __launch_bounds__(kGatherBlock) gather_and_integrate(const Devic
   // The list's touching flags first (8 entries per 64-bit load), then the results of the touching
   // entries only, up to kBatch at once: two rounds of loads for a list of up to kChunk entries.
   // Loading every entry's result took one round per 8 entries (3D lists reach 37), and in the
-  // packed 3D die 5 in 6 of those loads were of entries that do not touch: its step 14.05 →
-  // 13.05 µs on an H200 (docs/benchmarks.md, 2026-12-22 session 20).
+  // packed 3D die 5 in 6 of those loads were of entries that do not touch: its step 14.26 →
+  // 13.21 µs on the H100, die2d_60000's 34.6 → 33.8 µs (docs/benchmarks.md, session 20).
   constexpr uint32_t kBatch = 8;
   for (uint32_t e0 = begin; e0 < end; e0 += kChunk) {
     uint64_t bits = touching_bits(V.touching, e0, min(end - e0, kChunk));
