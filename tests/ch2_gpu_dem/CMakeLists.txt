@@ -31,12 +31,12 @@ add_dependencies(ch2_program_test ch2_gpu_dem)
 pfdem_set_warnings(ch2_program_test)
 gtest_discover_tests(ch2_program_test PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
-# The GPU gather's reading of touching flags as bits (host and device code, tested here).
-add_executable(ch2_flag_bits_test flag_bits_test.cpp)
-target_link_libraries(ch2_flag_bits_test PRIVATE pfdem::common GTest::gtest_main)
-target_include_directories(ch2_flag_bits_test PRIVATE ${CMAKE_SOURCE_DIR}/ch2_gpu_dem)
-pfdem_set_warnings(ch2_flag_bits_test)
-gtest_discover_tests(ch2_flag_bits_test PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+# The layout of the GPU's touching masks (host and device code, tested here).
+add_executable(ch2_touching_mask_test touching_mask_test.cpp)
+target_link_libraries(ch2_touching_mask_test PRIVATE pfdem::common GTest::gtest_main)
+target_include_directories(ch2_touching_mask_test PRIVATE ${CMAKE_SOURCE_DIR}/ch2_gpu_dem)
+pfdem_set_warnings(ch2_touching_mask_test)
+gtest_discover_tests(ch2_touching_mask_test PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 # GPU tests (label gpu): CPU vs GPU agreement, energy and restart of the `gpu` simulator. They are
 # built everywhere and skip with the reason where no GPU (or no CUDA build) is present.

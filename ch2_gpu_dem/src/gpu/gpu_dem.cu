@@ -33,8 +33,15 @@
 //    16-byte records (StoredHistory), 3D results as one 48-byte record (ResultSlots), and a
 //    history known to be the default (a listed pair that does not touch) is not loaded at all
 //    (pair_has_history). The packed die3d_20000 step: 15.9 → 14.2 µs on the H100.
-//  - gather_and_integrate reads a list's touching flags as 64-bit words first, and then loads
-//    the results of the touching entries only (flag_bits.hpp).
+//  - Which list entries touch is a bit mask per particle (touching_mask.hpp): contact_forces
+//    sets the bits of the pairs that touch, and gather_and_integrate reads the mask with the
+//    particle's own state and then loads the results of the touching entries only.
+//  - The graphs launch each step kernel as a programmatic dependent of the one before (sm_90):
+//    its blocks are resident while that one runs, load what the kernel two back or a rebuild
+//    wrote, and wait only for what the one before writes. The packed die3d_20000 step: 13.2 →
+//    10.6 µs on the H100 with the masks and the next point (docs/benchmarks.md, session 21).
+//  - A pair without a history did not touch in the last step: contact_forces loads its
+//    velocities and spins only if the positions say it touches now.
 //  - The rebuild test needs the largest displacement; reading it back every step would stall.
 //    It is read back after each batch of steps, the batch length chosen so that no particle can
 //    move from the last measured displacement past TOL at twice the largest speed measured
@@ -46,6 +53,7 @@
 #include <cmath>
 #include <cub/block/block_reduce.cuh>
 #include <cub/device/device_radix_sort.cuh>
+#include <cub/device/device_reduce.cuh>
 #include <cub/device/device_scan.cuh>
 #include <bit>
 #include <map>
@@ -58,7 +66,7 @@
 #include "pfdem/dem/contact_kinematics.hpp"
 #include "pfdem/dem/energy.hpp"
 #include "pfdem/dem/integrator.hpp"
-#include "src/gpu/flag_bits.hpp"
+#include "src/gpu/touching_mask.hpp"
 #include "src/gpu/gpu_dem.hpp"
 
 namespace pfdem::ch2 {
@@ -180,6 +188,7 @@ template <int Dim>
 struct DeviceView {
   uint32_t n = 0, materials = 0, walls = 0;
   uint32_t owned_pairs = 0, listed_walls = 0;  // lengths of the work lists pair_item, wall_entry
+  uint32_t touching_words = 1;                 // words of a particle's touching mask
   uint32_t* id = nullptr;
   Vec<Dim>* x[2] = {};
   Vec<Dim>* v[2] = {};
@@ -192,12 +201,13 @@ struct DeviceView {
   uint32_t* start = nullptr;
   uint32_t* partner = nullptr;
   StoredHistory<Dim>* history = nullptr;
-  // Per list entry: the particle whose list it is, and the pair's force on that particle, its
-  // lever term and whether it touches in this step (written at both entries by the thread of
-  // the pair's lower id).
+  // Per list entry: the particle whose list it is, and the pair's force on that particle and its
+  // lever term (written at both entries by the thread of the pair's lower id when they touch).
   uint32_t* owner = nullptr;
   ResultSlots<Dim> pair_result;
-  uint8_t* touching = nullptr;
+  // Per particle, touching_words words: the bits of its list entries that touch in this step
+  // (touching_mask.hpp); set by contact_forces, cleared by gather_and_integrate.
+  unsigned long long* touching = nullptr;
   // Per particle (n + 1, exclusive scan): where its owned pairs start in pair_item; the first
   // pair_start[s + 1] − pair_start[s] entries of its list are the pairs it owns.
   uint32_t* pair_start = nullptr;
@@ -518,6 +528,32 @@ __device__ inline void issue_here(const T& value) {
 #pragma unroll
   for (size_t k = 0; k < sizeof(T) / sizeof(double); ++k) asm volatile("" ::"d"(part[k]));
 }
+__device__ inline void issue_here(uint32_t value) { asm volatile("" ::"r"(value)); }
+__device__ inline void issue_here(unsigned long long value) { asm volatile("" ::"l"(value)); }
+
+// Programmatic dependent launch (sm_90): the graphs launch each step kernel as a dependent of
+// the one before, so that its blocks are resident and waiting when that one ends, instead of
+// being launched then. A kernel waits for the one before it to complete (and its stores to be
+// visible) before it reads what that one writes, and lets the next one launch only after that
+// wait: the kernel two back has then completed, so what it wrote may be read before the wait.
+// Launched without the attribute (outside the graphs), both are no-ops.
+__device__ inline void wait_for_previous_kernel() {
+#if __CUDA_ARCH__ >= 900
+  asm volatile("griddepcontrol.wait;" ::: "memory");
+#endif
+}
+__device__ inline void let_next_kernel_launch() {
+#if __CUDA_ARCH__ >= 900
+  asm volatile("griddepcontrol.launch_dependents;" ::: "memory");
+#endif
+}
+
+// Marks entry `rank` of particle p's list as touching in this step.
+template <int Dim>
+__device__ inline void mark_touching(const DeviceView<Dim>& V, uint32_t p, uint32_t rank) {
+  atomicOr(V.touching + size_t(p) * V.touching_words + TouchingMask::word_of(rank),
+           (unsigned long long)TouchingMask::bit_of(rank));
+}
 
 // A step is two kernels, the two phases of DemSystem::step_with:
 //  contact_forces, one thread per contact, over the work lists: first the owned pairs, each
@@ -536,6 +572,16 @@ __global__ void __launch_bounds__(kBlock) contact_forces(const DeviceView<Dim>* 
   const uint32_t pairs = V.owned_pairs, items = pairs + V.listed_walls;
   double worst = 0;
   dem::ContactResult<Dim> r;
+  // What a contact reads of the lists, histories and materials is written two kernels back at
+  // most (the last contact_forces, or a rebuild): its first item loads it before the wait for
+  // the state of step n, which the gather before writes.
+  bool waited = false;
+  auto wait_once = [&] {
+    if (waited) return;
+    wait_for_previous_kernel();
+    let_next_kernel_launch();
+    waited = true;
+  };
   // Each item loads all it reads first (the history into a copy), then runs the law on the
   // copies, then stores: no store sits between two loads, so the compiler may issue every load
   // of a contact at once instead of one after another between the law's steps. The kernel waits
@@ -546,21 +592,44 @@ __global__ void __launch_bounds__(kBlock) contact_forces(const DeviceView<Dim>* 
     if (i < pairs) {
       const PairItem item = V.pair_item[i];
       const uint32_t e = item.entry, s = item.owner, o = item.partner, m = item.mirror;
-      const double rs = V.radius[s], ro = V.radius[o];
-      const dem::BodyState<Dim> b1{V.x[c][s], V.v[c][s], V.w[c][s], rs, V.mass[s]};
-      const dem::BodyState<Dim> b2{V.x[c][o], V.v[c][o], V.w[c][o], ro, V.mass[o]};
-      const PairMaterial material =
-          V.pair_material[uint32_t(V.material[s]) * V.materials + uint32_t(V.material[o])];
       // A default history is known without loading it (a predicated load, no extra latency; 4
       // in 5 listed pairs of the packed die3d_20000 have none: its step −4.8 %, die2d_60000's −4.6 %).
       const bool loaded = V.pair_has_history[i];
       ContactHistory<Dim> h = loaded ? load_history(V.history + e) : ContactHistory<Dim>{};
-      // What only a touching pair needs is loaded before the touch test too: most listed pairs
-      // of a packed 2D bed touch, and in 3D nearly every warp holds one that does.
+      // Before the wait: the radii, masses, materials and list starts (a rebuild's) and the
+      // history (the last contact_forces'). After it, the state of step n: a pair with a history
+      // touched in the last step, and its velocities and spins are loaded with its positions; a
+      // pair without one did not (it separated, or never met), and they are loaded only if the
+      // positions say it touches now. A new contact then waits one memory latency more, and the
+      // other pairs move fewer bytes.
+      const double rs = V.radius[s], ro = V.radius[o];
+      const uint32_t start_s = V.start[s], start_o = V.start[o];  // for the entries' ranks
+      const PairMaterial material =
+          V.pair_material[uint32_t(V.material[s]) * V.materials + uint32_t(V.material[o])];
+      dem::BodyState<Dim> b1{Vec<Dim>::Zero(), Vec<Dim>::Zero(), zero_angular<Dim>(), rs, V.mass[s]};
+      dem::BodyState<Dim> b2{Vec<Dim>::Zero(), Vec<Dim>::Zero(), zero_angular<Dim>(), ro, V.mass[o]};
       issue_here(b1);
       issue_here(b2);
-      issue_here(material);
       issue_here(h);
+      issue_here(material);
+      issue_here(start_s);
+      issue_here(start_o);
+      wait_once();
+      b1.x = V.x[c][s];
+      b2.x = V.x[c][o];
+      auto load_motion = [&] {
+        b1.v = V.v[c][s];
+        b1.w = V.w[c][s];
+        b2.v = V.v[c][o];
+        b2.w = V.w[c][o];
+      };
+      if (loaded) load_motion();
+      issue_here(b1);
+      issue_here(b2);
+      if (!loaded) {
+        const double reach = rs + ro;
+        if (squared_norm(Vec<Dim>(b2.x - b1.x)) < reach * reach) load_motion();
+      }
       const bool had_history = h.active();
       const bool touch = dem::particle_contact(law, material, b1, b2, V.integrator.dt, h, r);
       if (touch || had_history) store_history(V.history + e, h);  // otherwise unchanged
@@ -569,11 +638,11 @@ __global__ void __launch_bounds__(kBlock) contact_forces(const DeviceView<Dim>* 
       if (has_history != loaded) V.pair_has_history[i] = has_history;
       // Stored at both entries of the pair, the partner's with the force negated (exact), so
       // that each particle's gather reads its own list contiguously, with no mirror lookup.
-      V.touching[e] = touch;
-      V.touching[m] = touch;
       if (touch) {
         store_result(V.pair_result, e, EntryResult<Dim>{r.force_on_1, r.arm});
         store_result(V.pair_result, m, EntryResult<Dim>{-r.force_on_1, r.arm});
+        mark_touching(V, s, e - start_s);
+        mark_touching(V, o, m - start_o);
         worst = fmax(worst, r.overlap / fmin(rs, ro));
       }
     } else {
@@ -581,10 +650,15 @@ __global__ void __launch_bounds__(kBlock) contact_forces(const DeviceView<Dim>* 
       const uint32_t s = k / kMaxWallSlots;
       const WallGeometry<Dim>& wall = V.wall[V.wall_slot[k]];
       const double rs = V.radius[s];
-      const dem::BodyState<Dim> self{V.x[c][s], V.v[c][s], V.w[c][s], rs, V.mass[s]};
       const PairMaterial material =
           V.pair_material[uint32_t(V.material[s]) * V.materials + uint32_t(wall.material)];
       ContactHistory<Dim> h = load_history(V.wall_history + k);
+      const double mass = V.mass[s];
+      issue_here(material);
+      issue_here(h);
+      issue_here(mass);
+      wait_once();
+      const dem::BodyState<Dim> self{V.x[c][s], V.v[c][s], V.w[c][s], rs, mass};
       const bool had_history = h.active();
       const bool touch =
           dem::wall_contact(law, material, wall, V.time[c], self, V.integrator.dt, h, r);
@@ -596,32 +670,18 @@ __global__ void __launch_bounds__(kBlock) contact_forces(const DeviceView<Dim>* 
       }
     }
   }
+  wait_once();  // a thread without an item too: none lets the next kernel launch before the wait
   // Largest overlap ratio of the warp; one atomic per warp, and only when it is a new maximum.
   for (int offset = 16; offset > 0; offset /= 2)
     worst = fmax(worst, __shfl_down_sync(0xffffffffu, worst, offset));
   if ((threadIdx.x & 31) == 0 && worst > 0) atomic_max_bits(&V.monitor->max_overlap_ratio, worst);
 }
 
-// Entries of a list whose touching flags gather_and_integrate reads at once: their bytes lie in
-// at most 8 aligned 64-bit words.
-constexpr uint32_t kChunk = 56;
-
-// Bit i: whether entry first + i touches (i < count ≤ kChunk), from the words that hold the
-// flags (flag_bits.hpp). The buffer is padded so that the last word lies inside it.
-__device__ inline uint64_t touching_bits(const uint8_t* touching, uint32_t first, uint32_t count) {
-  const uint64_t* word = reinterpret_cast<const uint64_t*>(touching) + first / 8;
-  const uint32_t words = (first % 8 + count + 7) / 8;
-  uint64_t flags[8];
-#pragma unroll
-  for (uint32_t k = 0; k < 8; ++k) flags[k] = k < words ? word[k] : 0;
-  return list_bits(flags, first, count);
-}
-
 // Sums only: the same expressions in the same order as DemSystem (walls in slot order into
 // fw, tw; then external force and gravity; then the pairs in list order: f += F for the pairs it
 // owns, f += (−F) — which is f −= F to the bit — for the others), so the floating-point results
-// are the CPU's. A thread waits for two rounds of loads per list, not for a chain per entry:
-// the flags of the whole list, then the results of its touching entries together.
+// are the CPU's. A thread waits for two rounds of loads, not for a chain per entry: its own
+// state, wall flags and touching mask, then the results of its touching entries together.
 template <int Dim>
 __global__ void __launch_bounds__(kGatherBlock) gather_and_integrate(const DeviceView<Dim>* __restrict__ view,
                                                                int c) {
@@ -637,6 +697,16 @@ __global__ void __launch_bounds__(kGatherBlock) gather_and_integrate(const Devic
   issue_here(v);
   issue_here(w);
   issue_here(inertia);
+  // So is where its list's results lie and which of them touch.
+  const uint32_t begin = V.start[s];
+  const uint32_t owned_end = begin + (V.pair_start[s + 1] - V.pair_start[s]);
+  unsigned long long* mask = V.touching + size_t(s) * V.touching_words;
+  issue_here(owned_end);
+  // All of the above is written by the kernel two back at most (the last gather, or a rebuild).
+  wait_for_previous_kernel();  // contact_forces of this step
+  let_next_kernel_launch();
+  const unsigned long long first_word = mask[0];
+  issue_here(first_word);
 
   // Empty slots read 0: the rebuild clears every flag, and only listed slots are written.
   Vec<Dim> fw = Vec<Dim>::Zero();
@@ -659,23 +729,19 @@ __global__ void __launch_bounds__(kGatherBlock) gather_and_integrate(const Devic
   Vec<Dim> f = fw + V.external_force[s] + mass * V.gravity;
   Angular<Dim> arm = zero_angular<Dim>();
   uint32_t pair_contacts = 0;
-  const uint32_t begin = V.start[s], end = V.start[s + 1];
-  const uint32_t owned_end = begin + (V.pair_start[s + 1] - V.pair_start[s]);
-  // The list's touching flags first (8 entries per 64-bit load), then the results of the touching
-  // entries only, up to kBatch at once: two rounds of loads for a list of up to kChunk entries.
-  // Loading every entry's result took one round per 8 entries (3D lists reach 37), and in the
-  // packed 3D die 5 in 6 of those loads were of entries that do not touch: its step 14.26 →
-  // 13.21 µs on the H100, die2d_60000's 34.6 → 33.8 µs (docs/benchmarks.md, session 20).
+  // The results of the touching entries only, up to kBatch at once, in list order. Loading
+  // every entry's result took one round of loads per 8 entries (3D lists reach 37), and in the
+  // packed 3D die 5 in 6 of those loads were of entries that do not touch (docs/benchmarks.md,
+  // sessions 20 and 21).
   constexpr uint32_t kBatch = 8;
-  for (uint32_t e0 = begin; e0 < end; e0 += kChunk) {
-    uint64_t bits = touching_bits(V.touching, e0, min(end - e0, kChunk));
+  auto add_touching = [&](unsigned long long bits, uint32_t first_entry) {
     while (bits != 0) {
       uint32_t at[kBatch];
       bool valid[kBatch];
 #pragma unroll
       for (uint32_t b = 0; b < kBatch; ++b) {
         valid[b] = bits != 0;
-        at[b] = e0 + (valid[b] ? uint32_t(__ffsll((long long)bits) - 1) : 0u);
+        at[b] = first_entry + (valid[b] ? uint32_t(__ffsll((long long)bits) - 1) : 0u);
         bits &= bits - 1;
       }
       EntryResult<Dim> result[kBatch];
@@ -690,6 +756,16 @@ __global__ void __launch_bounds__(kGatherBlock) gather_and_integrate(const Devic
         pair_contacts += at[b] < owned_end;
       }
     }
+  };
+  // Lists longer than 64 entries (words after the first) are rare: none in the thesis's cases.
+  // Each word is cleared once read, for the next step's contact_forces.
+  if (first_word != 0) mask[0] = 0;
+  add_touching(first_word, begin);
+  for (uint32_t k = 1; k < V.touching_words; ++k) {
+    const unsigned long long bits = mask[k];
+    if (bits == 0) continue;
+    mask[k] = 0;
+    add_touching(bits, begin + TouchingMask::rank_of(k, 0));
   }
   const Angular<Dim> torque = tw + rs * arm;
   V.integrator.template update<Dim>(mass, inertia, f, torque, x, v, w);
@@ -885,7 +961,8 @@ struct GpuDem<Dim>::Impl {
     size_t bytes() const { return record.bytes() + force.bytes() + arm.bytes(); }
   };
   ResultBuffers pair_result, wall_result;
-  Buffer<uint8_t> touching, wall_touching;
+  Buffer<unsigned long long> touching;
+  Buffer<uint8_t> wall_touching;
   // The work lists of contact_forces and the counts and scans that place them.
   Buffer<uint32_t> owned_count, pair_start, wall_count, wall_start, wall_entry;
   Buffer<PairItem> pair_item;
@@ -898,10 +975,12 @@ struct GpuDem<Dim>::Impl {
   Buffer<unsigned char> cub_temp;
   Buffer<Monitor> monitor;
   Monitor* monitor_host = nullptr;  // pinned
-  // Totals of the three scans of a rebuild (the last elements of start, pair_start, wall_start).
+  // Totals of the three scans of a rebuild (the last elements of start, pair_start, wall_start)
+  // and the longest list (it sets the words of the touching masks).
   struct ListTotals {
-    uint32_t entries, owned_pairs, listed_walls;
+    uint32_t entries, owned_pairs, listed_walls, longest_list;
   };
+  Buffer<uint32_t> longest_list;
   ListTotals* totals_host = nullptr;  // pinned
   Buffer<Sums> partial, total;
   uint32_t cell_count = 0;
@@ -971,11 +1050,13 @@ struct GpuDem<Dim>::Impl {
     keys_sorted.reserve(n);
     order_in.reserve(n);
     order.reserve(n);
-    size_t sort_bytes = 0, scan_bytes = 0;
+    longest_list.reserve(1);
+    size_t sort_bytes = 0, scan_bytes = 0, max_bytes = 0;
     PFDEM_CUDA(cub::DeviceRadixSort::SortPairs(nullptr, sort_bytes, keys.get(), keys_sorted.get(),
                                                order_in.get(), order.get(), int(n), 0, key_bits));
     PFDEM_CUDA(cub::DeviceScan::ExclusiveSum(nullptr, scan_bytes, count.get(), start.get(), int(n + 1)));
-    cub_temp.reserve(std::max<size_t>(std::max(sort_bytes, scan_bytes), 1));
+    PFDEM_CUDA(cub::DeviceReduce::Max(nullptr, max_bytes, count.get(), longest_list.get(), int(n)));
+    cub_temp.reserve(std::max<size_t>({sort_bytes, scan_bytes, max_bytes, 1}));
 
     view.n = n;
     view.materials = uint32_t(nm);
@@ -1185,6 +1266,10 @@ struct GpuDem<Dim>::Impl {
     scan(count, start, &totals_host->entries);
     scan(owned_count, pair_start, &totals_host->owned_pairs);
     scan(wall_count, wall_start, &totals_host->listed_walls);
+    size_t max_bytes = cub_temp.bytes();
+    PFDEM_CUDA(cub::DeviceReduce::Max(cub_temp.get(), max_bytes, count.get(), longest_list.get(), int(n), stream));
+    PFDEM_CUDA(cudaMemcpyAsync(&totals_host->longest_list, longest_list.get(), sizeof(uint32_t),
+                               cudaMemcpyDeviceToHost, stream));
     const Monitor m = read_monitor();  // synchronizes
     fail_on_flags(m);
     const ListTotals totals = *totals_host;
@@ -1193,7 +1278,8 @@ struct GpuDem<Dim>::Impl {
     history.reserve(entries);
     owner.reserve(entries);
     pair_result.reserve(entries);
-    touching.reserve(entries + 8);  // touching_bits reads whole 64-bit words
+    view.touching_words = TouchingMask::words_for(totals.longest_list);
+    touching.reserve(size_t(n) * view.touching_words);
     pair_item.reserve(totals.owned_pairs);
     pair_has_history.reserve(totals.owned_pairs);
     refresh_view();
@@ -1202,8 +1288,10 @@ struct GpuDem<Dim>::Impl {
         history_prev.get(), wall_start.get());
     if (entries > 0) pair_items<Dim><<<blocks(entries), kBlock, 0, stream>>>(d_view.get(), entries);
     set_reference<Dim><<<blocks(n), kBlock, 0, stream>>>(d_view.get(), cur);
-    // The slots were rebuilt: clear their flags, so that empty slots read "not touching".
+    // The slots were rebuilt: clear their flags, so that empty slots read "not touching". The
+    // masks were cleared by the last gather, but their layout may have changed.
     PFDEM_CUDA(cudaMemsetAsync(wall_touching.get(), 0, size_t(n) * kMaxWallSlots, stream));
+    PFDEM_CUDA(cudaMemsetAsync(touching.get(), 0, size_t(n) * view.touching_words * sizeof(uint64_t), stream));
     PFDEM_CUDA(cudaMemsetAsync(&monitor.get()->max_displacement2, 0, sizeof(unsigned long long), stream));
     PFDEM_CUDA(cudaGetLastError());
     wall_reference.resize(walls.size());
@@ -1239,6 +1327,21 @@ struct GpuDem<Dim>::Impl {
     return false;
   }
 
+  // A launch into the captured stream as a programmatic dependent of the kernel before it.
+  template <class... Params, class... Args>
+  void launch_dependent(void (*kernel)(Params...), uint32_t grid, uint32_t block, Args&&... args) {
+    cudaLaunchAttribute attribute{};
+    attribute.id = cudaLaunchAttributeProgrammaticStreamSerialization;
+    attribute.val.programmaticStreamSerializationAllowed = 1;
+    cudaLaunchConfig_t config{};
+    config.gridDim = dim3(grid);
+    config.blockDim = dim3(block);
+    config.stream = stream;
+    config.attrs = &attribute;
+    config.numAttrs = 1;
+    PFDEM_CUDA(cudaLaunchKernelEx(&config, kernel, std::forward<Args>(args)...));
+  }
+
   cudaGraphExec_t graph(int log_steps, int parity) {
     auto& exec = graphs[{log_steps, parity}];
     if (exec) return exec;
@@ -1248,8 +1351,10 @@ struct GpuDem<Dim>::Impl {
         [&](const auto& law) {
           int c = parity;
           for (long long k = 0; k < (1ll << log_steps); ++k, c = 1 - c) {
-            contact_forces<Dim><<<contact_grid, kBlock, 0, stream>>>(d_view.get(), law, c);
-            gather_and_integrate<Dim><<<blocks(n, kGatherBlock), kGatherBlock, 0, stream>>>(d_view.get(), c);
+            launch_dependent(contact_forces<Dim, std::decay_t<decltype(law)>>, contact_grid, kBlock,
+                             d_view.get(), law, c);
+            launch_dependent(gather_and_integrate<Dim>, blocks(n, kGatherBlock), kGatherBlock,
+                             d_view.get(), c);
           }
         },
         model);
