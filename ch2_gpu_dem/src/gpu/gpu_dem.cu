@@ -575,6 +575,11 @@ __global__ void __launch_bounds__(kBlock) contact_forces(const DeviceView<Dim>* 
   // What a contact reads of the lists, histories and materials is written two kernels back at
   // most (the last contact_forces, or a rebuild): its first item loads it before the wait for
   // the state of step n, which the gather before writes.
+  // The largest overlap ratio so far is read before the wait too: it only grows within a graph
+  // (the host resets it between graphs), and the warp's test before its atomic at the end then
+  // waits for no load (the packed die3d_20000 step −1.2 % on the H100, docs/benchmarks.md,
+  // session 21).
+  const unsigned long long worst_so_far = V.monitor->max_overlap_ratio;
   bool waited = false;
   auto wait_once = [&] {
     if (waited) return;
@@ -674,7 +679,9 @@ __global__ void __launch_bounds__(kBlock) contact_forces(const DeviceView<Dim>* 
   // Largest overlap ratio of the warp; one atomic per warp, and only when it is a new maximum.
   for (int offset = 16; offset > 0; offset /= 2)
     worst = fmax(worst, __shfl_down_sync(0xffffffffu, worst, offset));
-  if ((threadIdx.x & 31) == 0 && worst > 0) atomic_max_bits(&V.monitor->max_overlap_ratio, worst);
+  if ((threadIdx.x & 31) == 0 && worst > 0 &&
+      (unsigned long long)__double_as_longlong(worst) > worst_so_far)
+    atomicMax(&V.monitor->max_overlap_ratio, (unsigned long long)__double_as_longlong(worst));
 }
 
 // Sums only: the same expressions in the same order as DemSystem (walls in slot order into
