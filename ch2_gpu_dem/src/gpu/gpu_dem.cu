@@ -313,9 +313,14 @@ struct MaxOp {
   __device__ double operator()(double a, double b) const { return fmax(a, b); }
 };
 
-__device__ inline void atomic_max_bits(unsigned long long* target, double value) {
+// The atomic only when `value` exceeds `known`, a value *target held earlier (it only grows).
+__device__ inline void atomic_max_bits(unsigned long long* target, double value,
+                                       unsigned long long known) {
   const auto bits = (unsigned long long)__double_as_longlong(value);
-  if (bits > *target) atomicMax(target, bits);
+  if (bits > known) atomicMax(target, bits);
+}
+__device__ inline void atomic_max_bits(unsigned long long* target, double value) {
+  atomic_max_bits(target, value, *target);
 }
 
 template <int Dim>
@@ -679,9 +684,8 @@ __global__ void __launch_bounds__(kBlock) contact_forces(const DeviceView<Dim>* 
   // Largest overlap ratio of the warp; one atomic per warp, and only when it is a new maximum.
   for (int offset = 16; offset > 0; offset /= 2)
     worst = fmax(worst, __shfl_down_sync(0xffffffffu, worst, offset));
-  if ((threadIdx.x & 31) == 0 && worst > 0 &&
-      (unsigned long long)__double_as_longlong(worst) > worst_so_far)
-    atomicMax(&V.monitor->max_overlap_ratio, (unsigned long long)__double_as_longlong(worst));
+  if ((threadIdx.x & 31) == 0 && worst > 0)
+    atomic_max_bits(&V.monitor->max_overlap_ratio, worst, worst_so_far);
 }
 
 // Sums only: the same expressions in the same order as DemSystem (walls in slot order into
