@@ -1,12 +1,14 @@
 // CPU vs GPU agreement of the ch2 simulators (DESIGN §6 ch2, §7 label `gpu`): from the same
 // dense, frictional state with contact histories, 100 steps on `cpu` and on `gpu` agree to 1e-10
-// relative in positions with equal contact counts; an elastic frictionless box conserves energy
+// relative in positions with equal contact counts (also for a list longer than one 64-bit word of
+// the GPU's touching mask); an elastic frictionless box conserves energy
 // on the GPU as on the CPU; a GPU run continued from downloaded histories is bit-identical to an
 // uninterrupted one. Every test skips with the reason where no GPU is present.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "pfdem/core/log.hpp"
 #include "pfdem/dem/generation.hpp"
@@ -190,6 +192,58 @@ TEST(GpuAgreement, HertzMindlin3D) {
 TEST(GpuAgreement, ThorntonNingMindlin3D) {
   SKIP_WITHOUT_GPU();
   expect_agreement<3>(dem::ThorntonNingMindlin{}, 800);
+}
+
+// One large disc ringed by small ones a hair apart (listed, not yet touching) moving onto it, each
+// with a tangential velocity too: the large disc's list holds 80 entries, more than the 64 of one
+// word of its touching mask on the GPU (touching_mask.hpp), so once they touch its results are
+// gathered from two mask words.
+dem::DemSystem<2> ringed_disc(size_t ring) {
+  dem::DemSystem<2> s;
+  s.materials = {grain()};
+  s.model = dem::HertzMindlin{};
+  const double r = 1.3e-4, big = 25 * r;
+  const Vec<2> lo = Vec<2>::Zero(), hi = Vec<2>::Constant(80 * r), centre = Vec<2>::Constant(40 * r);
+  s.settings.domain_lo = lo;
+  s.settings.domain_hi = hi;
+  s.settings.gravity = Vec<2>::Zero();
+  s.settings.tolerance_m = 0.05 * r;
+  s.settings.rebuild_distance_m = 0.05 * r;
+  s.walls = dem::make_box<2>("box", lo, hi, 0);
+  s.particles.add(centre, big, 2500, 0, 0, Vec<2>::Zero());
+  Rng rng(11);
+  for (size_t k = 0; k < ring; ++k) {
+    const double angle = 2 * std::numbers::pi * double(k) / double(ring);
+    const Vec<2> out{std::cos(angle), std::sin(angle)};
+    const Vec<2> along{-out[1], out[0]};
+    const Vec<2> v = -0.05 * out + rng.uniform(-0.05, 0.05) * along;  // m/s
+    s.particles.add(centre + (big + r + 0.005 * r) * out, r, 2500, 0, 1, v);
+  }
+  s.settings.time_step_s = 0.2 * s.rayleigh_time_step();
+  ThreadPool pool(1);
+  s.initialize(pool);
+  return s;
+}
+
+TEST(GpuAgreement, ListLongerThanOneMaskWord2D) {
+  SKIP_WITHOUT_GPU();
+  const dem::DemSystem<2> start = ringed_disc(80);
+  const auto& list = start.neighbors();
+  ASSERT_EQ(list.start[1] - list.start[0], 80u) << "the large disc should list every ring disc";
+  dem::DemSystem<2> cpu = start;
+  ThreadPool pool(1);
+  cpu.initialize(pool);
+  cpu.advance(45, pool);  // the ring touches from about step 15 and has rebounded by step 60
+  ASSERT_GT(cpu.counters().contacts, 64u) << "the ring should touch the large disc by now";
+  dem::DemSystem<2> gpu_state = start;
+  ch2::GpuDem<2> gpu(gpu_state);
+  gpu.advance(45);
+  gpu.download_particles(gpu_state);
+  const double worst = relative_position_difference(gpu_state, cpu);
+  log::info("2D, a disc with an 80-entry list, {} contacts: max relative position difference after "
+            "45 steps {}", cpu.counters().contacts, worst);
+  EXPECT_LT(worst, 1e-10);
+  EXPECT_EQ(gpu.counters().contacts, cpu.counters().contacts);
 }
 
 template <int Dim>
