@@ -1,10 +1,11 @@
 // Which entries of a particle's contact list touch in a step, as bits: bit r % 64 of word r / 64
 // of the particle's mask is entry r of its list (r: the entry's rank, its place in the list).
-// contact_forces sets the bits of the pairs that touch (atomic OR: the two particles of a pair
-// are another thread's too), and gather_and_integrate reads the mask in the same load round as
-// the particle's own state, then loads the results of the touching entries only, in rank order
-// (DemSystem's summation order), and clears the mask for the next step. Host and device code:
-// the unit test checks the layout on the host (tests/ch2_gpu_dem/touching_mask_test.cpp).
+// contact_forces sets the bits of the pairs that touch (atomic OR: the threads of a particle's
+// other pairs set bits in the same word), and gather_and_integrate reads the mask in the same
+// round of loads as the particle's own state, then loads the results of the touching entries
+// only, in rank order (DemSystem's summation order), and clears the mask for the next step. Host
+// and device code: the unit test checks the layout on the host
+// (tests/ch2_gpu_dem/touching_mask_test.cpp).
 #pragma once
 
 #include <cstdint>
