@@ -636,10 +636,7 @@ __global__ void __launch_bounds__(kBlock) contact_forces(const DeviceView<Dim>* 
       if (loaded) load_motion();
       issue_here(b1);
       issue_here(b2);
-      if (!loaded) {
-        const double reach = rs + ro;
-        if (squared_norm(Vec<Dim>(b2.x - b1.x)) < reach * reach) load_motion();
-      }
+      if (!loaded && !dem::particles_apart(squared_norm(Vec<Dim>(b2.x - b1.x)), rs, ro)) load_motion();
       const bool had_history = h.active();
       const bool touch = dem::particle_contact(law, material, b1, b2, V.integrator.dt, h, r);
       if (touch || had_history) store_history(V.history + e, h);  // otherwise unchanged
@@ -1302,7 +1299,8 @@ struct GpuDem<Dim>::Impl {
     // The slots were rebuilt: clear their flags, so that empty slots read "not touching". The
     // masks were cleared by the last gather, but their layout may have changed.
     PFDEM_CUDA(cudaMemsetAsync(wall_touching.get(), 0, size_t(n) * kMaxWallSlots, stream));
-    PFDEM_CUDA(cudaMemsetAsync(touching.get(), 0, size_t(n) * view.touching_words * sizeof(uint64_t), stream));
+    PFDEM_CUDA(cudaMemsetAsync(touching.get(), 0,
+                               size_t(n) * view.touching_words * sizeof(unsigned long long), stream));
     PFDEM_CUDA(cudaMemsetAsync(&monitor.get()->max_displacement2, 0, sizeof(unsigned long long), stream));
     PFDEM_CUDA(cudaGetLastError());
     wall_reference.resize(walls.size());

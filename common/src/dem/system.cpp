@@ -280,9 +280,8 @@ void DemSystem<Dim>::step_with(const Model& law, ThreadPool& pool) {
       const uint32_t k_end = start[i + 1];  // a local: the stores below could alias start[]
       for (uint32_t k = start[i]; k < k_end; ++k) {
         const uint32_t j = partner[k];
-        const double reach = ri + radius[j];
         const double dist2 = squared_norm(Vec<Dim>(x[j] - xi));
-        const bool now = dist2 < reach * reach;
+        const bool now = !particles_apart(dist2, ri, radius[j]);
         const bool separated = !now & bool(touched[k]);  // & not &&: no jump
         touched[k] = now;
         touch[count] = TouchingPair{k, uint32_t(i), j, dist2};

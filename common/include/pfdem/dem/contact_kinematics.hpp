@@ -54,14 +54,21 @@ PFDEM_HD void touching_particle_contact(const Model& law, const PairMaterialOf<T
   out.arm = cross(normal, tangential);
 }
 
+// The touch test of two particles at squared distance dist2 = |x2 − x1|²: they are apart when
+// dist2 ≥ (R1 + R2)² (the CPU's contact loop, particle_contact, and the GPU's test of whether to
+// load velocities all ask this one).
+PFDEM_HD bool particles_apart(double dist2, double r1, double r2) {
+  const double reach = r1 + r2;
+  return dist2 >= reach * reach;
+}
+
 // Pair of particles. Returns false (and resets the history) when they do not touch.
 template <int Dim, class Model>
 PFDEM_HD bool particle_contact(const Model& law, const PairMaterial& material,
                                const BodyState<Dim>& b1, const BodyState<Dim>& b2, double dt,
                                ContactHistory<Dim>& h, ContactResult<Dim>& out) {
   const double dist2 = squared_norm(Vec<Dim>(b2.x - b1.x));
-  const double reach = b1.radius + b2.radius;
-  if (dist2 >= reach * reach) {
+  if (particles_apart(dist2, b1.radius, b2.radius)) {
     if (h.active()) h = ContactHistory<Dim>{};
     return false;
   }
