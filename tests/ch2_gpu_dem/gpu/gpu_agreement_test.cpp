@@ -1,7 +1,7 @@
 // CPU vs GPU agreement of the ch2 simulators (DESIGN §6 ch2, §7 label `gpu`): from the same
 // dense, frictional state with contact histories, 100 steps on `cpu` and on `gpu` agree to 1e-10
-// relative in positions with equal contact counts (also for a list longer than one 64-bit word of
-// the GPU's touching mask); an elastic frictionless box conserves energy
+// relative in positions with equal contact counts (and, over 45 steps, so do a disc's whose list is
+// longer than one 64-bit word of the GPU's touching mask); an elastic frictionless box conserves energy
 // on the GPU as on the CPU; a GPU run continued from downloaded histories is bit-identical to an
 // uninterrupted one. Every test skips with the reason where no GPU is present.
 #include <gtest/gtest.h>
