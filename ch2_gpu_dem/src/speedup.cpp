@@ -35,11 +35,16 @@ SpeedupRow measure_speedup(const dem::DemSystem<Dim>& state, size_t contacts, lo
   };
   time_one(1, row.cpu_wall_s, row.cpu_motion_s);
   time_one(threads, row.cpu_mt_wall_s, row.cpu_mt_motion_s);
+  long long gpu_rebuilds = 0;  // within the timed GPU steps, and their device time (log only)
+  double gpu_rebuild_s = 0;
   if (with_gpu) {
     GpuDem<Dim> gpu(state);  // upload, first rebuild and graph capture are not timed
+    const long long rebuilds_before = gpu.counters().rebuilds;
     Stopwatch watch;
     gpu.advance(steps);
     row.gpu_wall_s = watch.seconds();
+    gpu_rebuilds = gpu.counters().rebuilds - rebuilds_before;
+    gpu_rebuild_s = gpu.rebuild_seconds();
     row.gpu_motion_s = gpu.time_motion(steps);
     gpu.advance_profiled(16);  // the kernels Nsight Compute looks at (profile stage), untimed
     row.gpu_bytes = gpu.device_bytes();
@@ -48,8 +53,9 @@ SpeedupRow measure_speedup(const dem::DemSystem<Dim>& state, size_t contacts, lo
   log::info("speed-up at t = {} s ({} contacts, {} listed pairs): cpu {} s and cpu-mt ({} threads) "
             "{} s for {} steps{}", row.moment_s, contacts, listed_pairs, row.cpu_wall_s, threads,
             row.cpu_mt_wall_s, cpu_steps,
-            row.gpu ? format(", gpu {} s for {} steps ({} bytes of GPU memory)", row.gpu_wall_s,
-                             steps, row.gpu_bytes)
+            row.gpu ? format(", gpu {} s for {} steps, {} s of it in {} rebuilds ({} bytes of GPU "
+                             "memory)", row.gpu_wall_s, steps, gpu_rebuild_s, gpu_rebuilds,
+                             row.gpu_bytes)
                     : std::string());
   return row;
 }

@@ -996,10 +996,16 @@ struct GpuDem<Dim>::Impl {
   bool first_rebuild = true;  // the uploaded lists are already in the *_prev buffers
   double last_speed = -1;  // largest speed of the last batch, < 0 before the first
   std::map<std::pair<int, int>, cudaGraphExec_t> graphs;  // (log2 steps, parity)
+  // Device time of the rebuilds (events around each; read at the next synchronization).
+  cudaEvent_t rebuild_began = nullptr, rebuild_ended = nullptr;
+  bool rebuild_timing_pending = false;
+  double rebuild_seconds = 0;
 
   explicit Impl(const dem::DemSystem<Dim>& s) : model(s.model), settings(s.settings), walls(s.walls) {
     require_gpu();
     PFDEM_CUDA(cudaStreamCreateWithFlags(&stream, cudaStreamNonBlocking));
+    PFDEM_CUDA(cudaEventCreate(&rebuild_began));
+    PFDEM_CUDA(cudaEventCreate(&rebuild_ended));
     PFDEM_CUDA(cudaMallocHost(&monitor_host, sizeof(Monitor)));
     PFDEM_CUDA(cudaMallocHost(&totals_host, sizeof(ListTotals)));
     const auto& P = s.particles;
@@ -1074,6 +1080,8 @@ struct GpuDem<Dim>::Impl {
     view.integrator = dem::CentralDifference::with_damping(settings.time_step_s, settings.damping_rate_1_s);
     d_view.reserve(1);
     rebuild();  // also sizes contact_grid for the first lists
+    collect_rebuild_time();
+    rebuild_seconds = 0;  // the upload's rebuild is not the run's
     // Capture every graph now, so that timed runs (Tables 2.3–2.6) do not include the capture.
     for (int k = 0; k <= kMaxGraphLog; ++k)
       for (int parity = 0; parity < 2; ++parity) graph(k, parity);
@@ -1081,6 +1089,8 @@ struct GpuDem<Dim>::Impl {
 
   ~Impl() {
     drop_graphs();
+    cudaEventDestroy(rebuild_began);
+    cudaEventDestroy(rebuild_ended);
     cudaFreeHost(totals_host);
     cudaFreeHost(monitor_host);
     cudaStreamDestroy(stream);
@@ -1221,8 +1231,19 @@ struct GpuDem<Dim>::Impl {
                                   m.particle, kMaxWallSlots, step));
   }
 
+  void collect_rebuild_time() {
+    if (!rebuild_timing_pending) return;
+    PFDEM_CUDA(cudaEventSynchronize(rebuild_ended));
+    float ms = 0;
+    PFDEM_CUDA(cudaEventElapsedTime(&ms, rebuild_began, rebuild_ended));
+    rebuild_seconds += 1e-3 * ms;
+    rebuild_timing_pending = false;
+  }
+
   // Sort by cell, reorder, rebuild lists and wall slots (module doc).
   void rebuild() {
+    collect_rebuild_time();
+    PFDEM_CUDA(cudaEventRecord(rebuild_began, stream));
     refresh_view();
     cell_keys<Dim><<<blocks(n), kBlock, 0, stream>>>(d_view.get(), cur, domain_hi, keys.get(), order_in.get());
     size_t bytes = cub_temp.bytes();
@@ -1321,6 +1342,8 @@ struct GpuDem<Dim>::Impl {
       contact_grid = blocks(2 * items + 1);
       drop_graphs();
     }
+    PFDEM_CUDA(cudaEventRecord(rebuild_ended, stream));
+    rebuild_timing_pending = true;
   }
   uint32_t contact_grid = 1;  // blocks of contact_forces in the graphs
 
@@ -1410,6 +1433,7 @@ struct GpuDem<Dim>::Impl {
       steps -= b;
       check_state<Dim><<<blocks(n), kBlock, 0, stream>>>(d_view.get(), cur);
       Monitor m = read_monitor();
+      collect_rebuild_time();
       fail_on_flags(m);
       const double d = std::sqrt(std::bit_cast<double>(m.max_displacement2));
       last_speed = std::sqrt(std::bit_cast<double>(m.max_speed2));
@@ -1515,6 +1539,12 @@ void GpuDem<Dim>::download_contacts(dem::DemSystem<Dim>& into) const {
     walls.start[i + 1] = uint32_t(walls.wall.size());
   }
   into.adopt_contacts(std::move(list), std::move(walls));
+}
+
+template <int Dim>
+double GpuDem<Dim>::rebuild_seconds() {
+  impl_->collect_rebuild_time();
+  return impl_->rebuild_seconds;
 }
 
 template <int Dim>

@@ -58,6 +58,8 @@ class GpuDem {
   // Contacts of the last step, rebuilds, listed pairs (each pair once) and the largest overlap
   // ratio since the last call of counters().
   dem::DemCounters counters();
+  // Device time spent in rebuilds since the upload (its own rebuild excluded), in seconds.
+  double rebuild_seconds();
   dem::DemEnergy energy() const;
   // Wall time of `steps` launches of the integration alone (Eq. 2.11–2.12 on scratch copies of
   // the state with the last forces): the "motion" part of Tables 2.3–2.6.

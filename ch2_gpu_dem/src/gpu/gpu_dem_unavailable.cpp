@@ -35,6 +35,8 @@ long long GpuDem<Dim>::step() const { return 0; }
 template <int Dim>
 dem::DemCounters GpuDem<Dim>::counters() { return {}; }
 template <int Dim>
+double GpuDem<Dim>::rebuild_seconds() { return 0; }
+template <int Dim>
 dem::DemEnergy GpuDem<Dim>::energy() const { return {}; }
 template <int Dim>
 double GpuDem<Dim>::time_motion(long long) const { return 0; }
