@@ -13,7 +13,9 @@
 //    A thread per contact, not per particle, because a particle's contacts in one thread are a
 //    long serial chain of dependent divisions and square roots, and at 6000–20000 particles
 //    there are too few threads to hide it (measured: ~29 µs a step at 6000 discs, any N, with
-//    everything per particle; ~16 µs with the pairs per entry but the walls still per particle).
+//    everything per particle; ~16 µs with the pairs per entry but the walls still per particle;
+//    session 22's whole step in one kernel per particle, each pair evaluated by both partners:
+//    15 against 8.3 µs at 6000 discs, 50 against 10.6 µs in the packed die3d_20000).
 //  - contact_forces runs over compact work lists made at each rebuild: the entries a particle
 //    owns (partner with a larger id: the head of its list), as items that also name both
 //    particles and the partner's entry, and its occupied wall slots, found by per-particle
@@ -655,12 +657,16 @@ __global__ void __launch_bounds__(kBlock) contact_forces(const DeviceView<Dim>* 
     } else {
       const uint32_t k = V.wall_entry[i - pairs];
       const uint32_t s = k / kMaxWallSlots;
-      const WallGeometry<Dim>& wall = V.wall[V.wall_slot[k]];
+      // A copy, loaded before the wait: through a reference the members were loaded after it,
+      // one memory latency more on a wall item's chain (die3d_20000 step −3.6 % in the loose
+      // flow, −1.6 % packed, on the H100: docs/benchmarks.md, session 22).
+      const WallGeometry<Dim> wall = V.wall[V.wall_slot[k]];
       const double rs = V.radius[s];
       const PairMaterial material =
           V.pair_material[uint32_t(V.material[s]) * V.materials + uint32_t(wall.material)];
       ContactHistory<Dim> h = load_history(V.wall_history + k);
       const double mass = V.mass[s];
+      issue_here(wall);
       issue_here(material);
       issue_here(h);
       issue_here(mass);
